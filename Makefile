@@ -1,0 +1,169 @@
+# rollab - GNU Makefile.  Objects under build/ (build/asan/ for the sanitizer
+# build); the program is build/rollab.  Every dependency through pkg-config.
+
+PREFIX     ?= /usr/local
+BINDIR     ?= $(PREFIX)/bin
+MANDIR     ?= $(PREFIX)/share/man
+PKG_CONFIG ?= pkg-config
+CC         ?= cc
+
+VERSION := 0.1.0
+
+BUILD ?= build
+ifeq ($(SAN),1)
+BUILD := build/asan
+SANFLAGS := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
+endif
+
+PKGS      := ncursesw cairo pangocairo libpng gsl inih
+TEST_PKGS := cmocka vterm
+
+OPT        ?= -O2 -g
+WARN       := -Wall -Wextra -Wshadow -Wpedantic
+ifeq ($(WERROR),1)
+WARN += -Werror
+endif
+ROLLAB_CFLAGS := -std=c11 $(WARN) $(OPT) $(SANFLAGS) -MMD -MP \
+                 -D_DEFAULT_SOURCE -DROLLAB_VERSION='"$(VERSION)"' \
+                 -Imodel -Ifigures -Ilessons -Iapp
+PKG_CFLAGS = $(shell $(PKG_CONFIG) --cflags $(PKGS) 2>/dev/null)
+PKG_LIBS   = $(shell $(PKG_CONFIG) --libs $(PKGS) 2>/dev/null)
+TEST_CFLAGS = $(shell $(PKG_CONFIG) --cflags $(TEST_PKGS) 2>/dev/null)
+TEST_LIBS   = $(shell $(PKG_CONFIG) --libs $(TEST_PKGS) 2>/dev/null) -lutil
+
+ALL_CFLAGS = $(ROLLAB_CFLAGS) $(PKG_CFLAGS) $(CPPFLAGS) $(CFLAGS)
+ALL_LDFLAGS = $(SANFLAGS) $(LDFLAGS)
+LIBS_M = -lm
+
+MODEL_SRC   := $(sort $(wildcard model/*.c))
+FIGURES_SRC := $(sort $(wildcard figures/*.c))
+LESSONS_SRC := $(sort $(wildcard lessons/*.c))
+APP_SRC     := $(sort $(wildcard app/*.c))
+TEST_SRC    := $(sort $(wildcard tests/test_*.c))
+SUPPORT_SRC := $(sort $(filter-out tests/test_% tests/bench% tests/fuzz_%,$(wildcard tests/*.c)))
+BENCH_SRC   := $(sort $(wildcard tests/bench_*.c))
+
+obj = $(patsubst %.c,$(BUILD)/%.o,$(1))
+
+MODEL_LIB   := $(BUILD)/libmodel.a
+FIGURES_LIB := $(BUILD)/libfigures.a
+LESSONS_LIB := $(BUILD)/liblessons.a
+SUPPORT_LIB := $(BUILD)/libtestsupport.a
+ROLLAB      := $(BUILD)/rollab
+TESTS       := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
+BENCHES     := $(patsubst tests/%.c,$(BUILD)/tests/%,$(BENCH_SRC))
+
+# generated sources (e.g. the embedded lessons) add themselves here
+GEN_LESSONS_OBJ :=
+-include lessons/lessons.mk
+
+LIB_ORDER = $(LESSONS_LIB) $(FIGURES_LIB) $(MODEL_LIB)
+
+.PHONY: all run check check-asan bench figures deps install uninstall clean tests
+.DEFAULT_GOAL := all
+.SECONDARY:
+
+all: $(ROLLAB)
+
+# V=1 shows the full command lines
+Q := $(if $(V),,@)
+
+$(BUILD)/%.o: %.c
+	@mkdir -p $(dir $@)
+	@$(if $(V),,echo "  CC      $<")
+	$(Q)$(CC) $(ALL_CFLAGS) -c $< -o $@
+
+$(BUILD)/tests/%.o: tests/%.c
+	@mkdir -p $(dir $@)
+	@$(if $(V),,echo "  CC      $<")
+	$(Q)$(CC) $(ALL_CFLAGS) $(TEST_CFLAGS) -Itests -DROLLAB_BIN='"$(abspath $(ROLLAB))"' \
+	    -DROLLAB_SRCDIR='"$(CURDIR)"' -c $< -o $@
+
+$(MODEL_LIB): $(call obj,$(MODEL_SRC))
+	@mkdir -p $(dir $@)
+	$(Q)rm -f $@ && $(AR) rcs $@ $^
+
+$(FIGURES_LIB): $(call obj,$(FIGURES_SRC))
+	@mkdir -p $(dir $@)
+	$(Q)rm -f $@ && $(AR) rcs $@ $^
+
+$(LESSONS_LIB): $(call obj,$(LESSONS_SRC)) $(GEN_LESSONS_OBJ)
+	@mkdir -p $(dir $@)
+	$(Q)rm -f $@ && $(AR) rcs $@ $^
+
+$(SUPPORT_LIB): $(call obj,$(SUPPORT_SRC))
+	@mkdir -p $(dir $@)
+	$(Q)rm -f $@ && $(AR) rcs $@ $^
+
+$(ROLLAB): $(call obj,$(APP_SRC)) $(LIB_ORDER)
+	@$(if $(V),,echo "  LD      $@")
+	$(Q)$(CC) $(ALL_LDFLAGS) -o $@ $(call obj,$(APP_SRC)) $(LIB_ORDER) $(PKG_LIBS) $(LIBS_M)
+
+# Every test program links the libraries (never app/) and the support code.
+$(BUILD)/tests/%: $(BUILD)/tests/%.o $(SUPPORT_LIB) $(LIB_ORDER)
+	@$(if $(V),,echo "  LD      $@")
+	$(Q)$(CC) $(ALL_LDFLAGS) -o $@ $< $(SUPPORT_LIB) $(LIB_ORDER) $(PKG_LIBS) $(TEST_LIBS) $(LIBS_M)
+
+tests: $(ROLLAB) $(TESTS)
+
+check: deps
+	@$(MAKE) --no-print-directory tests
+	@sh tests/run-tests.sh $(TESTS)
+
+check-asan: deps
+	@$(MAKE) --no-print-directory SAN=1 tests
+	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	    ROLLAB_SAN=1 sh tests/run-tests.sh $(patsubst tests/%.c,build/asan/tests/%,$(TEST_SRC))
+
+bench: deps
+	@$(MAKE) --no-print-directory OPT="-O2 -g -DNDEBUG" $(ROLLAB) $(BENCHES)
+	@for b in $(BENCHES); do $$b || exit 1; done
+
+run: deps
+	@$(MAKE) --no-print-directory all
+	@./$(ROLLAB) $(RUN_ARGS)
+
+figures: all
+	./$(ROLLAB) figures --out figures-out
+
+# The Debian 12 packages of DESIGN.md: installed with apt-get when we are root,
+# otherwise the exact command is printed and make stops.
+DEB_PKGS := gcc make pkg-config libncurses-dev libcairo2-dev libpango1.0-dev libpng-dev \
+            libgsl-dev libinih-dev fonts-cmu libcmocka-dev libvterm-dev
+
+deps:
+	@missing=""; \
+	if command -v dpkg-query >/dev/null 2>&1; then \
+	    for p in $(DEB_PKGS); do \
+	        dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q 'ok installed' || missing="$$missing $$p"; \
+	    done; \
+	else \
+	    for p in $(PKGS) $(TEST_PKGS); do \
+	        $(PKG_CONFIG) --exists $$p || missing="$$missing $$p"; \
+	    done; \
+	    if [ -n "$$missing" ]; then echo "rollab: missing pkg-config packages:$$missing" >&2; exit 1; fi; \
+	fi; \
+	if [ -n "$$missing" ]; then \
+	    if [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then \
+	        echo "make deps: installing$$missing"; \
+	        export DEBIAN_FRONTEND=noninteractive; \
+	        apt-get update -qq && apt-get install -y -qq --no-install-recommends $$missing >/dev/null || exit 1; \
+	    else \
+	        echo "rollab needs these Debian packages; run:" >&2; \
+	        echo "    sudo apt-get install$$missing" >&2; \
+	        exit 1; \
+	    fi; \
+	fi
+
+install: all
+	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANDIR)/man1
+	install -m 755 $(ROLLAB) $(DESTDIR)$(BINDIR)/rollab
+	install -m 644 app/rollab.1 $(DESTDIR)$(MANDIR)/man1/rollab.1
+
+uninstall:
+	rm -f $(DESTDIR)$(BINDIR)/rollab $(DESTDIR)$(MANDIR)/man1/rollab.1
+
+clean:
+	rm -rf build figures-out
+
+-include $(shell find $(BUILD) -name '*.d' 2>/dev/null)

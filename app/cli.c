@@ -1,0 +1,124 @@
+#include "cli.h"
+
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "numparse.h"
+
+static void vsay(const char *fmt, va_list ap)
+{
+    fputs("rollab: ", stderr);
+    vfprintf(stderr, fmt, ap);
+    fputc('\n', stderr);
+}
+
+int cli_error(const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsay(fmt, ap);
+    va_end(ap);
+    return EXIT_USAGE;
+}
+
+int cli_io_error(const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsay(fmt, ap);
+    va_end(ap);
+    return EXIT_IO;
+}
+
+int cli_getopt(int argc, char **argv, const char *shortopts, const struct option *longopts,
+               const char *cmd)
+{
+    char opts[128];
+    /* a leading ':' makes getopt return ':' for a missing value */
+    snprintf(opts, sizeof opts, ":%s", shortopts[0] == ':' ? shortopts + 1 : shortopts);
+    opterr = 0;
+    int c = getopt_long(argc, argv, opts, longopts, NULL);
+    if (c == '?' || c == ':') {
+        const char *what = (optind - 1 < argc && optind > 0) ? argv[optind - 1] : "?";
+        char shortname[3] = {'-', (char)optopt, 0};
+        if (optopt && strncmp(what, "--", 2) != 0)
+            what = shortname;
+        if (c == ':')
+            cli_error("%s: option '%s' needs a value (see 'rollab %s --help')", cmd, what, cmd);
+        else
+            cli_error("%s: unknown option '%s' (see 'rollab %s --help')", cmd, what, cmd);
+        return -2;
+    }
+    return c;
+}
+
+static const char *why(enum rb_status st)
+{
+    return st == RB_ERANGE ? "is not a finite number" : "is not a number";
+}
+
+int cli_number(const char *opt, const char *text, double *out)
+{
+    enum rb_status st = numparse_double(text, out);
+    if (st) {
+        cli_error("%s: '%s' %s", opt, text, why(st));
+        return -1;
+    }
+    return 0;
+}
+
+int cli_list(const char *opt, const char *text, double *out, size_t n)
+{
+    size_t bad;
+    enum rb_status st = numparse_list(text, out, n, &bad);
+    if (st == RB_EINVAL) {
+        size_t got = 1;
+        for (const char *p = text; *p; p++)
+            got += *p == ',';
+        cli_error("%s: expected %zu comma-separated values, got %zu in '%s'", opt, n, got,
+                  text);
+        return -1;
+    }
+    if (st) {
+        /* name the bad item itself */
+        const char *b = text;
+        for (size_t i = 0; i < bad && b; i++) {
+            b = strchr(b, ',');
+            if (b)
+                b++;
+        }
+        const char *e = b ? strchr(b, ',') : NULL;
+        int len = b ? (e ? (int)(e - b) : (int)strlen(b)) : 0;
+        cli_error("%s: value %zu, '%.*s', %s", opt, bad + 1, len, b ? b : "", why(st));
+        return -1;
+    }
+    return 0;
+}
+
+int cli_int(const char *opt, const char *text, long lo, long hi, long *out)
+{
+    double v;
+    if (cli_number(opt, text, &v))
+        return -1;
+    if (v != (double)(long)v || v < (double)lo || v > (double)hi) {
+        cli_error("%s: '%s' must be a whole number from %ld to %ld", opt, text, lo, hi);
+        return -1;
+    }
+    *out = (long)v;
+    return 0;
+}
+
+int cli_help(const char *text)
+{
+    fputs(text, stdout);
+    return EXIT_DONE;
+}
+
+int cli_no_operands(int argc, char **argv, const char *cmd)
+{
+    if (optind < argc)
+        return cli_error("%s: unexpected argument '%s' (see 'rollab %s --help')", cmd,
+                         argv[optind], cmd);
+    return 0;
+}

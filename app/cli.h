@@ -1,0 +1,61 @@
+/* cli.h - what every command shares: exit codes, the one error format, option
+ * and number reading.
+ *
+ * Errors are one line on stderr, "rollab: what is wrong", and exit status 2 for
+ * bad usage or bad input, 3 for I/O failure (DESIGN.md "Command line").
+ * Commands are `int cmd_x(int argc, char **argv)` with argv[0] the command name;
+ * they return the exit status and write nothing when they fail on input.
+ */
+#ifndef ROLLAB_CLI_H
+#define ROLLAB_CLI_H
+
+#include <getopt.h>
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdio.h>
+
+enum {
+    EXIT_DONE = 0,  /* done */
+    EXIT_WRONG = 1, /* a check was answered wrong */
+    EXIT_USAGE = 2, /* bad usage or bad input */
+    EXIT_IO = 3     /* I/O failure */
+};
+
+/* "rollab: <message>\n" on stderr; returns EXIT_USAGE. */
+int cli_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+/* Same line, returns EXIT_IO. */
+int cli_io_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+
+/* getopt_long with rollab's messages: call instead of getopt_long (opterr is
+ * switched off).  Returns what getopt_long returns, except that an unknown
+ * option or a missing value prints the one-line error and returns -2. `cmd` is
+ * the command's name as the user typed it ("calc rotation"). */
+int cli_getopt(int argc, char **argv, const char *shortopts, const struct option *longopts,
+               const char *cmd);
+
+/* Strict numbers for option values: on failure prints e.g.
+ * "rollab: --speed: 'abc' is not a number" and returns -1. */
+int cli_number(const char *opt, const char *text, double *out);
+/* Exactly n comma-separated numbers: "rollab: --angles: expected 3 values, got 2". */
+int cli_list(const char *opt, const char *text, double *out, size_t n);
+/* A whole number in [lo, hi]. */
+int cli_int(const char *opt, const char *text, long lo, long hi, long *out);
+
+/* Degrees <-> radians at the interface. */
+static inline double cli_deg2rad(double deg)
+{
+    return deg * 0.017453292519943295;
+}
+static inline double cli_rad2deg(double rad)
+{
+    return rad * 57.29577951308232;
+}
+
+/* A help text printer: writes `text` to stdout and returns EXIT_DONE. */
+int cli_help(const char *text);
+
+/* Refuse extra positional arguments: returns EXIT_USAGE after the error line
+ * when optind < argc, else 0. */
+int cli_no_operands(int argc, char **argv, const char *cmd);
+
+#endif

@@ -1,0 +1,85 @@
+/* vehicle.h - the vehicle the whole program works on: inertia, geometry and the
+ * two axles with their suspension hardpoints.
+ *
+ * Frames and units (PHYSICS.md §1, §4): SI throughout, angles in radians.
+ * Body frame S3 at the reference configuration (vehicle at rest, no roll):
+ * x forward, y LEFT, z UP, origin on the road under the centre line, so a
+ * hardpoint (y, z) is metres left of the centre line and above the road.
+ * Hardpoints are given for the LEFT wheel (y > 0); the right wheel mirrors them
+ * (y -> -y).  Wheel j = 1 is left, j = 2 right; axle i = 1 front, 2 rear.
+ *
+ * This header only declares the data; model/params.h loads and checks files,
+ * model/axle.h solves the linkages, model/dynamics.h the equations of motion.
+ */
+#ifndef ROLLAB_VEHICLE_H
+#define ROLLAB_VEHICLE_H
+
+enum susp_layout {
+    SUSP_SWING_ARM = 0,      /* one arm, pivoted on the body, carries the wheel */
+    SUSP_DOUBLE_WISHBONE,    /* lower and upper arms, carrier between the outer joints */
+    SUSP_MACPHERSON,         /* lower arm plus a strut sliding through the top mount */
+    SUSP_LAYOUT_COUNT
+};
+
+/* A point of the front view, body frame at reference: [0] = y (left), [1] = z (up). */
+struct point2 {
+    double y, z;
+};
+
+struct axle_params {
+    enum susp_layout layout;
+    double t;             /* track at reference, m (> 0) */
+    double tyre_radius;   /* rigid tyre radius, m (> 0) */
+    double static_camber; /* camber at reference, rad, top outward positive */
+
+    /* Hardpoints of the LEFT side, which ones are used depends on the layout:
+     * swing arm:       pivot (on the body); the arm is rigid with the wheel.
+     * double wishbone: lower_inner, lower_outer, upper_inner, upper_outer.
+     * MacPherson:      lower_inner, lower_outer, strut_top (top mount, on the
+     *                  body) and strut_lower (a point of the carrier on the
+     *                  strut's sliding axis).
+     * The wheel centre is not a parameter: it follows from t, tyre_radius and
+     * static_camber (the contact point is at y = t/2, z = 0 at reference). */
+    struct point2 pivot;
+    struct point2 lower_inner, lower_outer;
+    struct point2 upper_inner, upper_outer;
+    struct point2 strut_top, strut_lower;
+
+    double k_phi;   /* roll stiffness of the axle, N m/rad (> 0) */
+    double c_phi;   /* roll damping of the axle, N m s/rad (>= 0) */
+    double C;       /* axle cornering stiffness, N/rad (> 0) */
+    double C_gamma; /* axle camber stiffness, N/rad (>= 0; used by the camber-thrust option) */
+    double k;       /* vertical stiffness of the axle, N/m (> 0; pitch, eq. 9.44) */
+    double c;       /* vertical damping of the axle, N s/m (>= 0; eq. 9.44) */
+    double m_unsprung; /* unsprung mass of the axle, kg (>= 0; eq. 9.42 option) */
+};
+
+struct vehicle {
+    const char *name; /* a short description, owned by whoever built the struct */
+    double m;   /* total mass, kg (sprung mass m_s when m_unsprung = 0) */
+    double h;   /* height of G above the road, m */
+    double a1;  /* G to front axle, m */
+    double a2;  /* G to rear axle, m */
+    double Jx, Jy, Jz; /* moments of inertia about G, S3 axes, kg m^2 */
+    double Jzx;        /* product of inertia, kg m^2 (tensor entry -Jzx, eq. 9.31) */
+    struct axle_params front, rear;
+};
+
+/* Standard gravity, m/s^2. */
+#define VEHICLE_G 9.80665
+
+/* Fill out with the built-in default car (a compact front-engined car of the
+ * chapter's class); every command uses it when no --vehicle FILE is given. */
+void vehicle_default(struct vehicle *out);
+
+/* A default axle of the given layout for a track t and tyre radius r: what
+ * `--suspension LAYOUT` swaps in.  Keeps t, r, stiffnesses of `base`. */
+void vehicle_default_axle(const struct axle_params *base, enum susp_layout layout,
+                          struct axle_params *out);
+
+/* "swing-arm", "double-wishbone", "macpherson"; NULL for an invalid value. */
+const char *vehicle_layout_name(enum susp_layout layout);
+/* The inverse; returns -1 when name is none of the three. */
+int vehicle_layout_from_name(const char *name);
+
+#endif
