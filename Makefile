@@ -14,6 +14,13 @@ ifeq ($(SAN),1)
 BUILD := build/asan
 SANFLAGS := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
 endif
+# FUZZ=1: the libraries built with clang for libFuzzer (make fuzz)
+ifeq ($(FUZZ),1)
+BUILD := build/fuzz
+CC := clang
+SANFLAGS := -fsanitize=address,undefined,fuzzer-no-link -fno-omit-frame-pointer \
+            -fno-sanitize-recover=all
+endif
 
 PKGS      := ncursesw cairo pangocairo libpng gsl inih
 TEST_PKGS := cmocka vterm
@@ -42,6 +49,7 @@ APP_SRC     := $(sort $(wildcard app/*.c))
 TEST_SRC    := $(sort $(wildcard tests/test_*.c))
 SUPPORT_SRC := $(sort $(filter-out tests/test_% tests/bench% tests/fuzz_%,$(wildcard tests/*.c)))
 BENCH_SRC   := $(sort $(wildcard tests/bench_*.c))
+FUZZ_SRC    := $(sort $(wildcard tests/fuzz_*.c))
 
 obj = $(patsubst %.c,$(BUILD)/%.o,$(1))
 
@@ -59,7 +67,8 @@ GEN_LESSONS_OBJ :=
 
 LIB_ORDER = $(LESSONS_LIB) $(FIGURES_LIB) $(MODEL_LIB)
 
-.PHONY: all run check check-asan bench figures deps install uninstall clean tests
+.PHONY: all run check check-asan bench figures deps install uninstall clean tests fuzz \
+        fuzz-build
 .DEFAULT_GOAL := all
 .SECONDARY:
 
@@ -106,6 +115,33 @@ $(BUILD)/tests/%: $(BUILD)/tests/%.o $(SUPPORT_LIB) $(LIB_ORDER)
 
 tests: $(ROLLAB) $(TESTS)
 
+# libFuzzer targets: tests/fuzz_NAME.c, seed corpus tests/corpus/NAME/.  Each runs
+# FUZZ_TIME seconds (default 60) on a copy of its corpus; a crash leaves its input
+# in build/fuzz/crashes/ and fails the target.
+FUZZ_TIME ?= 60
+FUZZERS := $(patsubst tests/fuzz_%.c,build/fuzz/fuzz_%,$(FUZZ_SRC))
+
+build/fuzz/fuzz_%: tests/fuzz_%.c $(LIB_ORDER)
+	@$(if $(V),,echo "  FUZZ    $@")
+	$(Q)$(CC) $(ALL_CFLAGS) -fsanitize=address,undefined,fuzzer -Itests $< $(LIB_ORDER) \
+	    $(PKG_LIBS) $(LIBS_M) -o $@
+
+fuzz-build: $(FUZZERS)
+
+fuzz: deps
+	@command -v clang >/dev/null || { echo "rollab: make fuzz needs clang (apt-get install clang libclang-rt-14-dev)" >&2; exit 1; }
+	@$(MAKE) --no-print-directory FUZZ=1 fuzz-build
+	@mkdir -p build/fuzz/crashes
+	@for f in $(patsubst tests/fuzz_%.c,%,$(FUZZ_SRC)); do \
+	    rm -rf build/fuzz/corpus-$$f; mkdir -p build/fuzz/corpus-$$f; \
+	    cp tests/corpus/$$f/* build/fuzz/corpus-$$f/ 2>/dev/null; \
+	    echo "fuzz $$f: $(FUZZ_TIME) s"; \
+	    build/fuzz/fuzz_$$f -max_total_time=$(FUZZ_TIME) -print_final_stats=1 \
+	        -artifact_prefix=build/fuzz/crashes/$$f- build/fuzz/corpus-$$f \
+	        2>build/fuzz/$$f.log || { tail -40 build/fuzz/$$f.log; exit 1; }; \
+	    grep -E 'stat::number_of_executed_units|stat::peak_rss' build/fuzz/$$f.log; \
+	done
+
 check: deps
 	@$(MAKE) --no-print-directory tests
 	@sh tests/run-tests.sh $(TESTS)
@@ -129,7 +165,7 @@ figures: all
 # The Debian 12 packages of DESIGN.md: installed with apt-get when we are root,
 # otherwise the exact command is printed and make stops.
 DEB_PKGS := gcc make pkg-config libncurses-dev libcairo2-dev libpango1.0-dev libpng-dev \
-            libgsl-dev libinih-dev fonts-cmu libcmocka-dev libvterm-dev
+            libgsl-dev libinih-dev fonts-cmu libcmocka-dev libvterm-dev clang libclang-rt-14-dev
 
 deps:
 	@missing=""; \
