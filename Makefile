@@ -148,7 +148,7 @@ check: deps
 
 check-asan: deps
 	@$(MAKE) --no-print-directory SAN=1 tests
-	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	    ROLLAB_SAN=1 sh tests/run-tests.sh $(patsubst tests/%.c,build/asan/tests/%,$(TEST_SRC))
 
 bench: deps

@@ -13,12 +13,22 @@ static const struct command calc_commands[] = {
      cmd_calc_rotation},
     {"rates", "angular velocity p, q, r from angle rates (eqs. 9.9, 9.10, 9.12)",
      cmd_calc_rates},
+    {"modes", "roll and yaw/sideslip modes against speed (eqs. 9.40, 9.45)", cmd_calc_modes},
+    {"axle", "one axle rolled: contacts, camber, no-roll centre (Section 9.5.1)", cmd_calc_axle},
+    {"vehicle", "no-roll axis, invariant point M, loads, roll gradient (9.5.2)", cmd_calc_vehicle},
 };
 
 static int cmd_calc(int argc, char **argv);
 
 static const struct command commands[] = {
+    {"lessons", "step through the chapter in the terminal (the default)", cmd_lessons},
     {"calc", "the chapter's quantities as numbers (text or --json)", cmd_calc},
+    {"figures", "draw the chapter's figures and plots into a folder (PNG, SVG, PDF)",
+     cmd_figures},
+    {"figure", "draw one figure or scene into a file", cmd_figure},
+    {"simulate", "a steering manoeuvre with roll and pitch (eqs. 9.40-9.51)", cmd_simulate},
+    {"check", "check answers to exercise 9.9.1 (camber under roll, eq. 9.52)", cmd_check},
+    {"vehicle", "the vehicle parameter file: --dump it, --help on every key", cmd_vehicle},
 };
 
 #define COUNT(a) (sizeof(a) / sizeof((a)[0]))
@@ -79,8 +89,11 @@ static int cmd_calc(int argc, char **argv)
 
 int main(int argc, char **argv)
 {
-    if (argc < 2)
-        return main_help();
+    if (argc < 2) {
+        static char name[] = "lessons";
+        char *av[] = {name, NULL};
+        return cmd_lessons(1, av);
+    }
     if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0)
         return main_help();
     if (strcmp(argv[1], "--version") == 0 || strcmp(argv[1], "-V") == 0) {

@@ -1,0 +1,495 @@
+/* cmd_check.c - `rollab check 9.9.1`: exercise 9.9.1 (camber under roll, eq. 9.52)
+ * checked, explained, and new practice cases made from a seed (model/exercise.h,
+ * figures/exercise_scene.h). */
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "commands.h"
+#include "exercise.h"
+#include "exercise_scene.h"
+#include "json.h"
+#include "numparse.h"
+#include "render_cairo.h"
+#include "scene.h"
+
+static const char check_help[] =
+    "Usage: rollab check 9.9.1 [--ratio R1,R2,R3] [--camber C1,C2,C3] [--phi DEG]\n"
+    "                          [--seed N] [--figure FILE] [--json]\n"
+    "       rollab check 9.9.1 --new [--seed N] [--figure FILE] [--json]\n"
+    "\n"
+    "Exercise 9.9.1: camber change under roll, eq. (9.52),\n"
+    "    Delta gamma = -((q - b)/b) phi,\n"
+    "with q the height of the no-roll centre Q and b the height of the instantaneous\n"
+    "centre C of the wheel carrier (left wheel), for the three cases of Fig. 9.10,\n"
+    "top to bottom:\n"
+    "    1  MacPherson strut   (q - b)/b = -1.14   (lowered: C outboard, Q below the road)\n"
+    "    2  swing arm          (q - b)/b =  0.60\n"
+    "    3  double wishbone    (q - b)/b =  0.36\n"
+    "at phi = 6 deg.  For each case it prints the ratio, Delta gamma by (9.52), the exact\n"
+    "camber of the left and right wheels of the linkage rolled about M_i (what a\n"
+    "protractor on the drawing shows), and a verdict on your answers with the reason.\n"
+    "\n"
+    "Sign convention: phi > 0 is left side up (body leaning right); Delta gamma is the\n"
+    "rotation of both wheels about the forward axis, positive in the same sense as phi\n"
+    "(rollab's convention).  Top outward positive, the right wheel's camber is\n"
+    "+Delta gamma and the left wheel's -Delta gamma.  The book's printed solution\n"
+    "(-6.8, 3.6, 2.1 deg) has every sign flipped against this: those are the values for\n"
+    "phi = -6 deg, and the checker says so (verdict \"sign\").\n"
+    "\n"
+    "Options:\n"
+    "  -r, --ratio R1,R2,R3   your three values of (q - b)/b (a pure number; '%' allowed)\n"
+    "  -c, --camber C1,C2,C3  your three camber changes Delta gamma, degrees ('6.8',\n"
+    "                         '-6.8', '\xe2\x88\x92" "6.8', '6.8\xc2\xb0', '6.8deg'; '0.12rad'\n"
+    "                         for radians)\n"
+    "  -p, --phi DEG          roll angle, degrees, -15 to 15 (default 6)\n"
+    "  -s, --seed N           practice cases from seed N (0 to 4294967295) instead of\n"
+    "                         the book's; the same N always makes the same cases\n"
+    "  -n, --new              make practice cases and print what to measure (a new seed\n"
+    "                         unless --seed is given); check them later with --seed\n"
+    "  -f, --figure FILE      also draw the cases to FILE (.png, .svg or .pdf)\n"
+    "      --json             JSON (SI: radians, metres) instead of text\n"
+    "  -h, --help             this help\n"
+    "\n"
+    "Tolerances: ratio \xc2\xb1" "0.05, camber \xc2\xb1" "0.3 deg, against (9.52) or either\n"
+    "exact wheel.\n"
+    "Verdicts: correct; sign (right magnitude, opposite sign); units (radians given for\n"
+    "degrees or the reverse, or a unit on the ratio); wrong; missing (not answered).\n"
+    "Exit status: 0 when every given answer is correct (or none was given), 1 when one\n"
+    "is not, 2 for bad usage or an answer that is no number (three values each).\n"
+    "\n"
+    "JSON keys (checking):\n"
+    "  \"exercise\" \"9.9.1\"; \"phi\" rad; \"book\" true for Fig. 9.10's cases;\n"
+    "  \"seed\" (null for the book); \"tolerance_ratio\"; \"tolerance_camber\" rad;\n"
+    "  \"cases\": [{\"case\", \"layout\", \"track\" m, \"q\" m, \"b\" m (null at infinity),\n"
+    "     \"ratio\", \"camber\" (9.52) rad, \"camber_exact_left\", \"camber_exact_right\"\n"
+    "     rad (top outward positive), \"answer_ratio\", \"answer_camber\" rad (null when\n"
+    "     not given), \"verdict\", \"reason\", \"ratio_verdict\", \"ratio_reason\",\n"
+    "     \"camber_verdict\", \"camber_reason\"}];\n"
+    "  \"answered\" number of answers given; \"all_correct\" every given answer correct.\n"
+    "JSON keys (--new): \"exercise\", \"seed\", \"phi\", \"cases\": [{\"case\", \"layout\",\n"
+    "  \"track\", \"tyre_radius\" m, \"hardpoints\": {name: [y, z] m, left wheel}}].\n";
+
+enum { OPT_JSON = 256 };
+
+struct check_args {
+    bool have_ratio, have_camber, have_seed, have_phi, new_cases, json;
+    struct exercise_answer ratio[EXERCISE_CASES], camber[EXERCISE_CASES];
+    double phi; /* rad */
+    uint32_t seed;
+    const char *figure;
+};
+
+static const char *const case_place[EXERCISE_CASES] = {"top", "middle", "bottom"};
+
+static const char *unit_name(enum numparse_unit u)
+{
+    switch (u) {
+    case NUMPARSE_UNIT_DEG: return "deg";
+    case NUMPARSE_UNIT_RAD: return "rad";
+    case NUMPARSE_UNIT_M: return "m";
+    case NUMPARSE_UNIT_MM: return "mm";
+    case NUMPARSE_UNIT_PERCENT: return "%";
+    default: return "";
+    }
+}
+
+/* Three typed answers; the error line names the bad one. */
+static int parse_answers(const char *opt, const char *text, struct exercise_answer *out)
+{
+    double v[EXERCISE_CASES];
+    enum numparse_unit u[EXERCISE_CASES];
+    size_t bad;
+    enum rb_status st = numparse_answer_list(text, v, u, EXERCISE_CASES, &bad);
+    if (st == RB_EINVAL) {
+        size_t got = 1;
+        for (const char *p = text; *p; p++)
+            got += *p == ',';
+        return cli_error("check 9.9.1: %s: expected 3 comma-separated values (one per case), "
+                         "got %zu in '%s'", opt, got, text);
+    }
+    if (st) {
+        /* name the item as typed */
+        const char *b = text;
+        for (size_t k = 0; k < bad && b; k++) {
+            b = strchr(b, ',');
+            if (b)
+                b++;
+        }
+        if (!b)
+            b = text;
+        const char *e = strchr(b, ',');
+        int len = e ? (int)(e - b) : (int)strlen(b);
+        while (len > 0 && *b == ' ') {
+            b++;
+            len--;
+        }
+        return cli_error("check 9.9.1: %s: value %zu '%.*s' is not %s", opt, bad + 1, len, b,
+                         st == RB_ERANGE ? "a finite number" : "a number");
+    }
+    for (int i = 0; i < EXERCISE_CASES; i++)
+        out[i] = (struct exercise_answer){.given = true, .value = v[i], .unit = u[i]};
+    return 0;
+}
+
+/* Returns -1 to go on, else an exit status. */
+static int parse(int argc, char **argv, struct check_args *a)
+{
+    static const struct option longopts[] = {
+        {"ratio", required_argument, NULL, 'r'},  {"camber", required_argument, NULL, 'c'},
+        {"phi", required_argument, NULL, 'p'},    {"seed", required_argument, NULL, 's'},
+        {"new", no_argument, NULL, 'n'},          {"figure", required_argument, NULL, 'f'},
+        {"json", no_argument, NULL, OPT_JSON},    {"help", no_argument, NULL, 'h'},
+        {NULL, 0, NULL, 0},
+    };
+    const char *cmd = "check";
+    *a = (struct check_args){.phi = cli_deg2rad(EXERCISE_PHI_DEG)};
+    int c;
+    long seed;
+    double phi_deg;
+    while ((c = cli_getopt(argc, argv, "r:c:p:s:nf:h", longopts, cmd)) != -1) {
+        switch (c) {
+        case 'r':
+            if (parse_answers("--ratio", optarg, a->ratio))
+                return EXIT_USAGE;
+            a->have_ratio = true;
+            break;
+        case 'c':
+            if (parse_answers("--camber", optarg, a->camber))
+                return EXIT_USAGE;
+            a->have_camber = true;
+            break;
+        case 'p':
+            if (cli_number("--phi", optarg, &phi_deg))
+                return EXIT_USAGE;
+            if (fabs(phi_deg) > EXERCISE_PHI_MAX_DEG)
+                return cli_error("check 9.9.1: --phi: %s deg is beyond the checker's range, "
+                                 "-15 to 15 deg", optarg);
+            a->phi = cli_deg2rad(phi_deg);
+            a->have_phi = true;
+            break;
+        case 's':
+            if (cli_int("--seed", optarg, 0, (long)EXERCISE_SEED_MAX, &seed))
+                return EXIT_USAGE;
+            a->seed = (uint32_t)seed;
+            a->have_seed = true;
+            break;
+        case 'n': a->new_cases = true; break;
+        case 'f': a->figure = optarg; break;
+        case OPT_JSON: a->json = true; break;
+        case 'h': return cli_help(check_help);
+        default: return EXIT_USAGE;
+        }
+    }
+    if (optind >= argc)
+        return cli_error("check: which exercise? only 9.9.1 can be checked "
+                         "(see 'rollab check --help')");
+    if (strcmp(argv[optind], "9.9.1") != 0)
+        return cli_error("check: no exercise '%s': only 9.9.1 can be checked "
+                         "(see 'rollab check --help')", argv[optind]);
+    optind++;
+    if (cli_no_operands(argc, argv, cmd))
+        return EXIT_USAGE;
+    if (a->new_cases && (a->have_ratio || a->have_camber))
+        return cli_error("check 9.9.1: --new makes cases to measure; check the answers "
+                         "afterwards with --seed N --ratio ... --camber ...");
+    if (a->figure && render_format_from_path(a->figure) < 0)
+        return cli_error("check 9.9.1: --figure: '%s' must end in .png, .svg or .pdf",
+                         a->figure);
+    return -1;
+}
+
+static int draw_figure(const struct exercise_set *set, double phi, const char *path)
+{
+    struct scene sc;
+    scene_init(&sc, 0, 0);
+    enum rb_status st = exercise_scene_build(set, phi, false, &sc);
+    if (st) {
+        scene_free(&sc);
+        return cli_error("check 9.9.1: cannot draw the cases: %s", rb_strerror(st));
+    }
+    char title[96], desc[256];
+    if (set->book)
+        snprintf(title, sizeof title, "Exercise 9.9.1: the three cases of Fig. 9.10");
+    else
+        snprintf(title, sizeof title, "Exercise 9.9.1: practice cases, seed %lu",
+                 (unsigned long)set->seed);
+    snprintf(desc, sizeof desc, "Front view of three axles rolled by %.1f deg; the no-roll "
+             "centre height q and the height b of the instantaneous centre C are dimensioned "
+             "for checking eq. (9.52).", cli_rad2deg(phi));
+    struct fig_meta meta = {.title = title, .description = desc,
+                            .source = "after Guiggiani, The Science of Vehicle Dynamics, "
+                                      "exercise 9.9.1, Fig. 9.10"};
+    st = render_scene_to_file(&sc, &meta, path, (enum render_format)render_format_from_path(path),
+                              200);
+    scene_free(&sc);
+    if (st == RB_EIO)
+        return cli_io_error("check 9.9.1: cannot write '%s'", path);
+    if (st)
+        return cli_io_error("check 9.9.1: cannot draw '%s': %s", path, rb_strerror(st));
+    return 0;
+}
+
+/* The hardpoints a layout uses, for printing and JSON. */
+struct named_point {
+    const char *name;
+    struct point2 p;
+};
+
+static int layout_points(const struct axle_params *a, struct named_point *out)
+{
+    switch (a->layout) {
+    case SUSP_SWING_ARM:
+        out[0] = (struct named_point){"pivot", a->pivot};
+        return 1;
+    case SUSP_DOUBLE_WISHBONE:
+        out[0] = (struct named_point){"lower_inner", a->lower_inner};
+        out[1] = (struct named_point){"lower_outer", a->lower_outer};
+        out[2] = (struct named_point){"upper_inner", a->upper_inner};
+        out[3] = (struct named_point){"upper_outer", a->upper_outer};
+        return 4;
+    default:
+        out[0] = (struct named_point){"lower_inner", a->lower_inner};
+        out[1] = (struct named_point){"lower_outer", a->lower_outer};
+        out[2] = (struct named_point){"strut_top", a->strut_top};
+        out[3] = (struct named_point){"strut_lower", a->strut_lower};
+        return 4;
+    }
+}
+
+static const char *layout_words(enum susp_layout l)
+{
+    return l == SUSP_SWING_ARM ? "swing arm"
+           : l == SUSP_DOUBLE_WISHBONE ? "double wishbone" : "MacPherson strut";
+}
+
+static int print_new(const struct check_args *a, const struct exercise_set *set)
+{
+    if (a->json) {
+        struct json j;
+        json_init(&j, stdout);
+        json_object(&j);
+        json_kv_string(&j, "exercise", "9.9.1");
+        json_key(&j, "seed");
+        json_int(&j, (long)set->seed);
+        json_kv_number(&j, "phi", a->phi);
+        json_key(&j, "cases");
+        json_array(&j);
+        for (int i = 0; i < EXERCISE_CASES; i++) {
+            const struct axle_params *ax = &set->axle[i];
+            struct named_point np[4];
+            int n = layout_points(ax, np);
+            json_object(&j);
+            json_key(&j, "case");
+            json_int(&j, i + 1);
+            json_kv_string(&j, "layout", vehicle_layout_name(ax->layout));
+            json_kv_number(&j, "track", ax->t);
+            json_kv_number(&j, "tyre_radius", ax->tyre_radius);
+            json_key(&j, "hardpoints");
+            json_object(&j);
+            for (int k = 0; k < n; k++) {
+                double yz[2] = {np[k].p.y, np[k].p.z};
+                json_kv_numbers(&j, np[k].name, yz, 2);
+            }
+            json_end(&j);
+            json_end(&j);
+        }
+        json_end(&j);
+        json_end(&j);
+        return EXIT_DONE;
+    }
+    printf("Exercise 9.9.1, practice cases from seed %lu, roll \xcf\x86 = %.1f\xc2\xb0 "
+           "(left side up)\n\n", (unsigned long)set->seed, cli_rad2deg(a->phi));
+    printf("For each case: find the instantaneous centre C of the left wheel's carrier, the\n"
+           "no-roll centre Q where the line from the contact P through C meets the centre\n"
+           "line, measure their heights b and q, and work out (q \xe2\x88\x92 b)/b and the camber\n"
+           "change \xce\x94\xce\xb3 of eq. (9.52).  Hardpoints of the left wheel (y left of the\n"
+           "centre line, z above the road, metres, unrolled); the right wheel mirrors them.\n\n");
+    for (int i = 0; i < EXERCISE_CASES; i++) {
+        const struct axle_params *ax = &set->axle[i];
+        struct named_point np[4];
+        int n = layout_points(ax, np);
+        printf("Case %d (%s): %s, track %.2f m, tyre radius %.2f m\n", i + 1, case_place[i],
+               layout_words(ax->layout), ax->t, ax->tyre_radius);
+        for (int k = 0; k < n; k++)
+            printf("  %-12s y = %.3f, z = %.3f\n", np[k].name, np[k].p.y, np[k].p.z);
+    }
+    printf("\nCheck your answers with:\n"
+           "  rollab check 9.9.1 --seed %lu --ratio R1,R2,R3 --camber C1,C2,C3\n",
+           (unsigned long)set->seed);
+    if (a->figure)
+        printf("The drawing is in %s.\n", a->figure);
+    return EXIT_DONE;
+}
+
+static void json_num_or_null(struct json *j, const char *key, double v)
+{
+    json_key(j, key);
+    if (isfinite(v))
+        json_number(j, v);
+    else
+        json_null(j);
+}
+
+static void print_answer(const char *what, const struct exercise_answer *ans,
+                         enum exercise_verdict v, const char *reason)
+{
+    if (!ans->given)
+        return;
+    printf("  your %-6s %g%s: %s: %s\n", what, ans->value, unit_name(ans->unit),
+           exercise_verdict_name(v), reason);
+}
+
+static int run_check(const struct check_args *a, const struct exercise_set *set)
+{
+    struct exercise_solution sol[EXERCISE_CASES];
+    struct exercise_grade grade[EXERCISE_CASES];
+    int answered = 0, not_correct = 0;
+
+    for (int i = 0; i < EXERCISE_CASES; i++) {
+        enum rb_status st = exercise_solve(&set->axle[i], a->phi, &sol[i]);
+        if (st)
+            return cli_error("check 9.9.1: case %d cannot be rolled by %g deg: %s", i + 1,
+                             cli_rad2deg(a->phi), rb_strerror(st));
+        exercise_grade(set, i, a->phi, &sol[i], a->have_ratio ? &a->ratio[i] : NULL,
+                       a->have_camber ? &a->camber[i] : NULL, &grade[i]);
+        answered += a->have_ratio + a->have_camber;
+        if (a->have_ratio && grade[i].ratio_verdict != EXERCISE_CORRECT)
+            not_correct++;
+        if (a->have_camber && grade[i].camber_verdict != EXERCISE_CORRECT)
+            not_correct++;
+    }
+    bool all_correct = not_correct == 0;
+
+    if (a->json) {
+        struct json j;
+        json_init(&j, stdout);
+        json_object(&j);
+        json_kv_string(&j, "exercise", "9.9.1");
+        json_kv_number(&j, "phi", a->phi);
+        json_key(&j, "book");
+        json_bool(&j, set->book);
+        json_key(&j, "seed");
+        if (set->book)
+            json_null(&j);
+        else
+            json_int(&j, (long)set->seed);
+        json_kv_number(&j, "tolerance_ratio", EXERCISE_TOL_RATIO);
+        json_kv_number(&j, "tolerance_camber", cli_deg2rad(EXERCISE_TOL_CAMBER_DEG));
+        json_key(&j, "cases");
+        json_array(&j);
+        for (int i = 0; i < EXERCISE_CASES; i++) {
+            const struct exercise_solution *s = &sol[i];
+            const struct exercise_grade *g = &grade[i];
+            json_object(&j);
+            json_key(&j, "case");
+            json_int(&j, i + 1);
+            json_kv_string(&j, "layout", vehicle_layout_name(set->axle[i].layout));
+            json_kv_number(&j, "track", set->axle[i].t);
+            json_kv_number(&j, "q", s->q);
+            json_num_or_null(&j, "b", s->C_at_infinity ? NAN : s->b);
+            json_kv_number(&j, "ratio", s->ratio);
+            json_kv_number(&j, "camber", s->camber);
+            json_kv_number(&j, "camber_exact_left", s->camber_exact_left);
+            json_kv_number(&j, "camber_exact_right", s->camber_exact_right);
+            json_num_or_null(&j, "answer_ratio", g->answer_ratio);
+            json_num_or_null(&j, "answer_camber", g->answer_camber);
+            json_kv_string(&j, "verdict", exercise_verdict_name(g->verdict));
+            json_kv_string(&j, "reason", g->reason);
+            json_kv_string(&j, "ratio_verdict", exercise_verdict_name(g->ratio_verdict));
+            json_kv_string(&j, "ratio_reason", g->ratio_reason);
+            json_kv_string(&j, "camber_verdict", exercise_verdict_name(g->camber_verdict));
+            json_kv_string(&j, "camber_reason", g->camber_reason);
+            json_end(&j);
+        }
+        json_end(&j);
+        json_key(&j, "answered");
+        json_int(&j, answered);
+        json_key(&j, "all_correct");
+        json_bool(&j, all_correct);
+        json_end(&j);
+        return all_correct ? EXIT_DONE : EXIT_WRONG;
+    }
+
+    double phi_d = cli_rad2deg(a->phi);
+    if (set->book)
+        printf("Exercise 9.9.1, the three cases of Fig. 9.10");
+    else
+        printf("Exercise 9.9.1, practice cases from seed %lu", (unsigned long)set->seed);
+    printf(", roll \xcf\x86 = %+.1f\xc2\xb0 (%s)\n", phi_d,
+           phi_d >= 0 ? "left side up, body leaning right" : "right side up, body leaning left");
+    printf("\xce\x94\xce\xb3 by (9.52) = \xe2\x88\x92((q \xe2\x88\x92 b)/b) \xcf\x86: the rotation "
+           "of both wheels about the forward axis, positive like \xcf\x86;\n"
+           "top outward positive, the right wheel's camber is +\xce\x94\xce\xb3 and the left "
+           "wheel's \xe2\x88\x92\xce\x94\xce\xb3.\n"
+           "Tolerances: ratio \xc2\xb1%.2f, camber \xc2\xb1%.1f\xc2\xb0.\n",
+           EXERCISE_TOL_RATIO, EXERCISE_TOL_CAMBER_DEG);
+    for (int i = 0; i < EXERCISE_CASES; i++) {
+        const struct exercise_solution *s = &sol[i];
+        const struct exercise_grade *g = &grade[i];
+        char tilt[96];
+        exercise_tilt_words(-s->ratio, tilt, sizeof tilt);
+        printf("\nCase %d (%s): %s, track %.2f m\n", i + 1, case_place[i],
+               layout_words(set->axle[i].layout), set->axle[i].t);
+        if (s->C_at_infinity)
+            printf("  C at infinity (parallel lines), q = %.3f m, (q \xe2\x88\x92 b)/b = %+.2f\n",
+                   s->q, s->ratio);
+        else
+            printf("  q = %.3f m, b = %.3f m, (q \xe2\x88\x92 b)/b = %+.2f\n", s->q, s->b,
+                   s->ratio);
+        printf("  \xce\x94\xce\xb3 (9.52) = %+.2f\xc2\xb0: %s\n", cli_rad2deg(s->camber), tilt);
+        printf("  exact linkage (a protractor): left wheel %+.2f\xc2\xb0, right wheel "
+               "%+.2f\xc2\xb0 (top outward positive)\n",
+               cli_rad2deg(s->camber_exact_left), cli_rad2deg(s->camber_exact_right));
+        print_answer("ratio", &a->ratio[i], g->ratio_verdict, g->ratio_reason);
+        print_answer("camber", &a->camber[i], g->camber_verdict, g->camber_reason);
+        if (answered)
+            printf("  verdict: %s\n", exercise_verdict_name(g->verdict));
+    }
+    if (set->book)
+        printf("\nNote: the book's solution prints \xe2\x88\x92" "6.8\xc2\xb0, 3.6\xc2\xb0 and "
+               "2.1\xc2\xb0: the magnitudes of (9.52) with every\n"
+               "sign flipped, which is what \xcf\x86 = \xe2\x88\x92" "6\xc2\xb0 gives.  The "
+               "relative signs are physical (case 1 tilts\n"
+               "with the body, cases 2 and 3 against it), so no camber convention reconciles "
+               "them\nwith \xcf\x86 = +6\xc2\xb0.\n");
+    if (answered == 0)
+        printf("\nNo answers given: try --ratio R1,R2,R3 --camber C1,C2,C3.\n");
+    else if (all_correct)
+        printf("\nAll %d answers correct.\n", answered);
+    else
+        printf("\n%d of %d answers not correct.\n", not_correct, answered);
+    return all_correct ? EXIT_DONE : EXIT_WRONG;
+}
+
+int cmd_check(int argc, char **argv)
+{
+    struct check_args a;
+    struct exercise_set set;
+    int rc = parse(argc, argv, &a);
+    if (rc >= 0)
+        return rc;
+
+    if (a.new_cases && !a.have_seed) {
+        /* a fresh seed each time, printed so the cases can be checked later */
+        uint64_t st = (uint64_t)time(NULL) ^ ((uint64_t)getpid() << 32);
+        a.seed = (uint32_t)(exercise_splitmix64(&st) % 100000u);
+    }
+    if (a.new_cases || a.have_seed) {
+        enum rb_status st = exercise_generate(a.seed, &set);
+        if (st)
+            return cli_error("check 9.9.1: no practice cases for seed %lu: %s",
+                             (unsigned long)a.seed, rb_strerror(st));
+    } else {
+        exercise_book(&set);
+    }
+    if (a.figure && (rc = draw_figure(&set, a.phi, a.figure)))
+        return rc;
+    if (a.new_cases)
+        return print_new(&a, &set);
+    return run_check(&a, &set);
+}

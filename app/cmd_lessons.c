@@ -1,0 +1,101 @@
+/* cmd_lessons.c - `rollab lessons [N|NAME]`: the interactive lessons in the
+ * terminal (app/tui.h).  Lessons come from the program itself, or from the
+ * folder named by ROLLAB_LESSONS. */
+#include <locale.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "commands.h"
+#include "lesson.h"
+#include "tui.h"
+
+static const char help[] =
+    "Usage: rollab lessons [N|NAME]\n"
+    "       rollab            (the same, from the menu)\n"
+    "\n"
+    "Step through Chapter 9 in the terminal: text, a drawing that turns as you\n"
+    "change the angles, live numbers, and questions to answer.  N or NAME opens a\n"
+    "lesson at once (e.g. 'rollab lessons 2' or 'rollab lessons commuting').\n"
+    "\n"
+    "Keys: arrows or j/k scroll and choose, Left/Right change the chosen angle,\n"
+    "Tab picks another, n/p next/previous step, Enter answers, h hint, ? all keys,\n"
+    "q back or quit.\n"
+    "\n"
+    "Options:\n"
+    "  -l, --list    print the lessons (number, name, title) and exit\n"
+    "  -h, --help    this help\n"
+    "\n"
+    "Environment:\n"
+    "  ROLLAB_LESSONS=DIR   load DIR/*.lesson instead of the built-in lessons\n"
+    "                       (format: lessons/README.md); errors are FILE:LINE: reason\n"
+    "  XDG_STATE_HOME       progress is kept in $XDG_STATE_HOME/rollab/progress\n"
+    "                       (default ~/.local/state/rollab/progress)\n"
+    "  NO_COLOR             no colours; LANG/LC_ALL without UTF-8 draws in ASCII\n"
+    "\n"
+    "Needs a terminal of at least 80x24.  Without one, 'rollab figures' draws the\n"
+    "figures and 'rollab calc' gives the numbers.\n";
+
+int cmd_lessons(int argc, char **argv)
+{
+    static const struct option opts[] = {
+        {"help", no_argument, NULL, 'h'},
+        {"list", no_argument, NULL, 'l'},
+        {NULL, 0, NULL, 0},
+    };
+    bool list = false;
+    int c;
+    while ((c = cli_getopt(argc, argv, "hl", opts, "lessons")) != -1) {
+        if (c == -2)
+            return EXIT_USAGE;
+        if (c == 'h')
+            return cli_help(help);
+        if (c == 'l')
+            list = true;
+    }
+    if (argc - optind > 1)
+        return cli_error("lessons: one lesson at most, got '%s' and '%s'", argv[optind],
+                         argv[optind + 1]);
+    setlocale(LC_ALL, "");
+
+    struct lesson_set set;
+    char err[512];
+    const char *dir = getenv("ROLLAB_LESSONS");
+    if (dir && !*dir)
+        dir = NULL;
+    if (lesson_set_load(dir, &set, err, sizeof err) != RB_OK)
+        return cli_error("%s", err);
+    int start = -1;
+    if (optind < argc) {
+        start = lesson_set_find(&set, argv[optind]);
+        if (start < 0) {
+            int rc = cli_error("lessons: no lesson '%s' (see 'rollab lessons --list')",
+                               argv[optind]);
+            lesson_set_free(&set);
+            return rc;
+        }
+    }
+    if (list) {
+        for (size_t i = 0; i < set.n; i++) {
+            char title[256];
+            lesson_markup(set.lessons[i].title, tui_locale_is_utf8(), title, sizeof title);
+            for (char *p = title; *p; p++) /* no emphasis bytes on a pipe */
+                if (*p == LESSON_EMPH_ON || *p == LESSON_EMPH_OFF)
+                    memmove(p, p + 1, strlen(p)), p--;
+            printf("%d\t%s\t%s\n", set.lessons[i].number, set.lessons[i].name, title);
+        }
+        lesson_set_free(&set);
+        return EXIT_DONE;
+    }
+    const char *why = tui_terminal_problem();
+    if (why) {
+        lesson_set_free(&set);
+        return cli_error("the lessons need an interactive terminal (%s); use 'rollab figures' "
+                         "for the drawings and 'rollab calc' for the numbers",
+                         why);
+    }
+    int rc = tui_run(&set, start);
+    lesson_set_free(&set);
+    return rc;
+}

@@ -1,0 +1,617 @@
+/* cmd_simulate.c - `rollab simulate`: a steering manoeuvre run through the
+ * handling model with roll and pitch of §9.6-9.8 (model/dynamics.h), with the
+ * quasi-static model beside it, as a summary, a JSON summary or a CSV table. */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "fig_plots.h"
+#include "render_cairo.h"
+#include "scene.h"
+#include "commands.h"
+#include "dynamics.h"
+#include "json.h"
+#include "maneuver.h"
+#include "modes.h"
+#include "outfile.h"
+#include "sim_common.h"
+
+static const char simulate_help[] =
+    "Usage: rollab simulate --maneuver step|ramp|sine|sine-dwell|csv:FILE [--speed KMH]\n"
+    "                       [--steer DEG] [--duration S] [--rate HZ] [--ax M_S2]\n"
+    "                       [--option NAME]... [--vehicle FILE] [--csv FILE] [--json]\n"
+    "                       [--plot FILE]\n"
+    "\n"
+    "Integrates the linear handling model with roll (eqs. 9.40, 9.45) and, when the\n"
+    "speed changes, pitch (rows 1 and 4, eq. 9.50), from straight running, and the\n"
+    "quasi-static model (roll without inertia: phi from the steady-state formula at\n"
+    "every instant) beside it, to show §9.8's point: the same steady state, a\n"
+    "different transient.  Load transfers by (9.46), (9.47), (9.49) and (9.50).\n"
+    "\n"
+    "Options:\n"
+    "  -m, --maneuver KIND  step: the wheel turned by --steer from t = 0;\n"
+    "                       ramp: linear to --steer in 1 s, then held;\n"
+    "                       sine: --steer sin(2 pi 0.5 Hz t);\n"
+    "                       sine-dwell: ISO 19365 timing, a 0.7 Hz sine held for\n"
+    "                       0.5 s at its second (negative) peak, then back to zero;\n"
+    "                       csv:FILE: rows 't, delta' (s, degrees at the road\n"
+    "                       wheels), linear between rows, optional header line\n"
+    "  -s, --speed KMH      initial speed, km/h, more than 0 and at most 300 (default 80)\n"
+    "  -d, --steer DEG      steer amplitude at the road wheels, degrees, |DEG| <= 30\n"
+    "                       (default 1; positive steers left); not with csv:FILE\n"
+    "  -t, --duration S     simulated time, s, more than 0 and at most 600 (default 5)\n"
+    "  -r, --rate HZ        samples per second, 1 to 10000 (default 100); at most\n"
+    "                       200001 samples in all\n"
+    "      --ax M_S2        constant longitudinal acceleration u' (m/s^2, |a_x| <= 15;\n"
+    "                       negative brakes): exercises pitch; the speed must stay\n"
+    "                       at or above 1 m/s\n"
+    "  -o, --option NAME    switch on a model option (repeatable; all off by default):\n"
+    "                       phidot-congruence      the phi' terms of (9.51)\n"
+    "                       transient-roll-moment  the roll moment of the axle forces at\n"
+    "                                              the no-roll centres in a transient,\n"
+    "                                              (q2 - q1)(a1 Y1 - a2 Y2)/l\n"
+    "                       camber-thrust          camber (9.52) times the camber stiffness\n"
+    "                       unsprung               the unsprung mass, eq. (9.42)\n"
+    "      --vehicle FILE   vehicle parameter file (default: the built-in car)\n"
+    "      --csv FILE       write every sample to FILE ('-': standard output), SI\n"
+    "                       units, one header line naming each column and its unit\n"
+    "      --json           a JSON summary (SI) on standard output\n"
+    "      --plot FILE      draw the time histories (phi, a_y, dZ1, dZ2, with and\n"
+    "                       without roll inertia) into FILE: .png (150 dpi), .svg, .pdf\n"
+    "  -h, --help           this help\n"
+    "\n"
+    "Without --csv or --json a readable summary is printed.\n";
+
+static const char simulate_help_keys[] =
+    "\n"
+    "CSV columns: t_s, delta_rad, u_m_s, v_m_s, r_rad_s, beta_rad, phi_rad,\n"
+    "  phidot_rad_s, theta_rad (nose down > 0), ay_M_m_s2 and ay_G_m_s2 (lateral\n"
+    "  acceleration of M and of G), Y1_N, Y2_N, dZ1_N, dZ2_N (9.46),\n"
+    "  sum_dZt_947_N_m and sum_dZt_949_N_m (dZ1 t1 + dZ2 t2 by 9.47 and by 9.49),\n"
+    "  dZ_N (9.50), Z11_N Z12_N Z21_N Z22_N (wheel loads: axle 1 front, 2 rear;\n"
+    "  wheel 1 left, 2 right), phi_qs_rad, ay_qs_m_s2, r_qs_rad_s, dZ1_qs_N,\n"
+    "  dZ2_qs_N (the quasi-static model).\n"
+    "\n"
+    "JSON keys:\n"
+    "  \"maneuver\", \"speed\" (m/s), \"steer\" (rad), \"duration\" (s), \"rate\" (Hz),\n"
+    "  \"ax\" (m/s^2), \"options\" [names], \"samples\" (count)\n"
+    "  \"steady_state\"   {\"delta\", \"v\", \"r\", \"beta\", \"phi\", \"ay\"}: where the\n"
+    "                   car settles holding delta = the amplitude (csv: the largest\n"
+    "                   steer of the file) at the initial speed\n"
+    "  \"understeer_gradient\" (s^2/m^2), \"roll_gradient\" (rad per m/s^2)\n"
+    "  \"modes\"          [{\"re\", \"im\", \"omega_n\", \"zeta\", \"name\", \"roll_share\"}] at\n"
+    "                   the initial speed; name is \"roll\" or \"yaw/sideslip\"\n"
+    "  \"peaks\"          {\"r\", \"beta\", \"phi\", \"phidot\", \"theta\", \"ay_M\", \"ay_G\",\n"
+    "                   \"dZ1\", \"dZ2\", \"dZ\", \"phi_qs\", \"ay_qs\", \"r_qs\"}: each\n"
+    "                   {\"value\", \"t\"} where |value| is largest\n"
+    "  \"overshoot\"      {\"r\", \"phi\", \"ay\", \"phi_qs\", \"ay_qs\"}: (peak - steady)/steady,\n"
+    "                   step and ramp only (null otherwise)\n"
+    "  \"min_wheel_load\" {\"wheel\", \"value\", \"t\"}\n"
+    "  \"liftoff\"        [{\"wheel\", \"t\"}]: wheels whose load reached zero\n"
+    "  \"linear_valid\"   false once a wheel has lifted off: the linear model no\n"
+    "                   longer holds from that time on\n";
+
+enum { OPT_AX = 256, OPT_VEHICLE, OPT_CSV, OPT_JSON, OPT_PLOT };
+
+#define MAX_SPEED_KMH 300.0
+#define MAX_STEER_DEG 30.0
+#define MAX_AX 15.0
+#define MIN_RATE 1.0
+#define MAX_RATE 10000.0
+
+struct sim_args {
+    struct maneuver m;
+    const char *maneuver_text;
+    const char *steer_file;
+    double speed_kmh, steer_deg, duration, rate, ax;
+    bool have_steer, json;
+    unsigned options;
+    const char *vehicle_file, *csv_file, *plot_file;
+};
+
+static int parse_maneuver(struct sim_args *a)
+{
+    const char *s = a->maneuver_text;
+    if (strncmp(s, "csv:", 4) == 0) {
+        if (!s[4])
+            return cli_error("simulate: --maneuver: csv: needs a file name (csv:FILE)");
+        a->steer_file = s + 4;
+        return 0;
+    }
+    int k = maneuver_kind_from_name(s);
+    if (k < 0)
+        return cli_error("simulate: --maneuver: unknown manoeuvre '%s' (step, ramp, sine, "
+                         "sine-dwell or csv:FILE)",
+                         s);
+    maneuver_init(&a->m, (enum maneuver_kind)k, cli_deg2rad(a->steer_deg));
+    return 0;
+}
+
+/* Read and parse the steer table; errors name the file and the line. */
+static int load_steer_file(struct sim_args *a)
+{
+    char *text = sim_read_text(a->steer_file);
+    if (!text)
+        return cli_error("simulate: %s: cannot read the steer file: %s", a->steer_file,
+                         strerror(errno));
+    size_t line = 0;
+    char why[160] = "";
+    enum rb_status st = maneuver_parse_csv(text, &a->m, &line, why, sizeof why);
+    free(text);
+    if (st == RB_ENOMEM)
+        return cli_io_error("simulate: out of memory");
+    if (st && line)
+        return cli_error("%s:%zu: %s", a->steer_file, line, why);
+    if (st)
+        return cli_error("%s: %s", a->steer_file, why);
+    return 0;
+}
+
+static int check_ranges(const struct sim_args *a)
+{
+    if (!(a->speed_kmh > 0) || a->speed_kmh > MAX_SPEED_KMH)
+        return cli_error("simulate: --speed: %g km/h is out of range (more than 0, at most %g)",
+                         a->speed_kmh, MAX_SPEED_KMH);
+    if (a->speed_kmh / 3.6 < DYN_MIN_SPEED)
+        return cli_error("simulate: --speed: %g km/h is below the model's minimum of %g km/h",
+                         a->speed_kmh, DYN_MIN_SPEED * 3.6);
+    if (fabs(a->steer_deg) > MAX_STEER_DEG)
+        return cli_error("simulate: --steer: %g degrees is out of range (at most %g either way)",
+                         a->steer_deg, MAX_STEER_DEG);
+    if (!(a->duration > 0) || a->duration > DYN_MAX_DURATION)
+        return cli_error("simulate: --duration: %g s is out of range (more than 0, at most %g)",
+                         a->duration, DYN_MAX_DURATION);
+    if (a->rate < MIN_RATE || a->rate > MAX_RATE)
+        return cli_error("simulate: --rate: %g Hz is out of range (%g to %g)", a->rate,
+                         MIN_RATE, MAX_RATE);
+    double n = floor(a->duration * a->rate * (1 + 1e-12)) + 1;
+    if (n > DYN_MAX_SAMPLES)
+        return cli_error("simulate: --duration %g s at --rate %g Hz gives %.0f samples, more "
+                         "than %d",
+                         a->duration, a->rate, n, DYN_MAX_SAMPLES);
+    if (fabs(a->ax) > MAX_AX)
+        return cli_error("simulate: --ax: %g m/s^2 is out of range (at most %g either way)",
+                         a->ax, MAX_AX);
+    double u0 = a->speed_kmh / 3.6;
+    if (a->ax < 0 && u0 + a->ax * a->duration < DYN_MIN_SPEED)
+        return cli_error("simulate: --ax: braking at %g m/s^2 from %g km/h the speed falls "
+                         "below %g m/s at t = %.3g s, before the end of the run (%g s)",
+                         a->ax, a->speed_kmh, DYN_MIN_SPEED, (DYN_MIN_SPEED - u0) / a->ax,
+                         a->duration);
+    return 0;
+}
+
+static int parse(int argc, char **argv, struct sim_args *a)
+{
+    static const struct option longopts[] = {
+        {"maneuver", required_argument, NULL, 'm'},
+        {"speed", required_argument, NULL, 's'},
+        {"steer", required_argument, NULL, 'd'},
+        {"duration", required_argument, NULL, 't'},
+        {"rate", required_argument, NULL, 'r'},
+        {"ax", required_argument, NULL, OPT_AX},
+        {"option", required_argument, NULL, 'o'},
+        {"vehicle", required_argument, NULL, OPT_VEHICLE},
+        {"csv", required_argument, NULL, OPT_CSV},
+        {"json", no_argument, NULL, OPT_JSON},
+        {"plot", required_argument, NULL, OPT_PLOT},
+        {"help", no_argument, NULL, 'h'},
+        {NULL, 0, NULL, 0},
+    };
+    *a = (struct sim_args){.speed_kmh = 80, .steer_deg = 1, .duration = 5, .rate = 100};
+    int c;
+    unsigned bit;
+    while ((c = cli_getopt(argc, argv, "m:s:d:t:r:o:h", longopts, "simulate")) != -1) {
+        switch (c) {
+        case 'm': a->maneuver_text = optarg; break;
+        case 's':
+            if (cli_number("--speed", optarg, &a->speed_kmh))
+                return EXIT_USAGE;
+            break;
+        case 'd':
+            if (cli_number("--steer", optarg, &a->steer_deg))
+                return EXIT_USAGE;
+            a->have_steer = true;
+            break;
+        case 't':
+            if (cli_number("--duration", optarg, &a->duration))
+                return EXIT_USAGE;
+            break;
+        case 'r':
+            if (cli_number("--rate", optarg, &a->rate))
+                return EXIT_USAGE;
+            break;
+        case OPT_AX:
+            if (cli_number("--ax", optarg, &a->ax))
+                return EXIT_USAGE;
+            break;
+        case 'o':
+            bit = dyn_option_from_name(optarg);
+            if (!bit)
+                return cli_error("simulate: --option: unknown option '%s' (phidot-congruence, "
+                                 "transient-roll-moment, camber-thrust or unsprung)",
+                                 optarg);
+            a->options |= bit;
+            break;
+        case OPT_VEHICLE: a->vehicle_file = optarg; break;
+        case OPT_CSV: a->csv_file = optarg; break;
+        case OPT_JSON: a->json = true; break;
+        case OPT_PLOT:
+            if (render_format_from_path(optarg) < 0)
+                return cli_error("simulate: --plot: '%s' must end in .png, .svg or .pdf",
+                                 optarg);
+            a->plot_file = optarg;
+            break;
+        case 'h':
+            fputs(simulate_help, stdout);
+            return cli_help(simulate_help_keys);
+        default: return EXIT_USAGE;
+        }
+    }
+    if (cli_no_operands(argc, argv, "simulate"))
+        return EXIT_USAGE;
+    if (!a->maneuver_text)
+        return cli_error("simulate: --maneuver step|ramp|sine|sine-dwell|csv:FILE is required "
+                         "(see 'rollab simulate --help')");
+    if (a->csv_file && a->json && strcmp(a->csv_file, "-") == 0)
+        return cli_error("simulate: --csv - and --json would both write to standard output");
+    int rc = check_ranges(a);
+    if (!rc)
+        rc = parse_maneuver(a);
+    if (!rc && a->steer_file && a->have_steer)
+        return cli_error("simulate: --steer does not apply to csv:FILE (the file gives the "
+                         "steer)");
+    if (!rc && a->steer_file)
+        rc = load_steer_file(a);
+    return rc ? rc : -1;
+}
+
+/* The steer the summary's steady state refers to. */
+static double reference_steer(const struct maneuver *m)
+{
+    if (m->kind != MANEUVER_TABLE)
+        return m->amplitude;
+    double best = 0;
+    for (size_t k = 0; k < m->n; k++)
+        if (fabs(m->delta[k]) > fabs(best))
+            best = m->delta[k];
+    return best;
+}
+
+struct summary {
+    struct dyn_steady ss;
+    double delta_ref, K, rho;
+    struct modes_result modes;
+    bool have_overshoot;
+    double os_r, os_phi, os_ay, os_phi_qs, os_ay_qs;
+    struct dyn_peak pk[DYN_Q_COUNT];
+    int min_axle, min_side;
+    double min_load, min_t;
+};
+
+static double overshoot(double peak, double steady)
+{
+    return steady != 0 ? (peak - steady) / steady : 0;
+}
+
+static enum rb_status summarise(const struct dyn_params *p, const struct sim_args *a,
+                                const struct dyn_run *run, struct summary *s)
+{
+    double u0 = a->speed_kmh / 3.6;
+    s->delta_ref = reference_steer(&a->m);
+    enum rb_status st = dyn_steady_state(p, u0, s->delta_ref, &s->ss);
+    if (!st)
+        st = dyn_understeer_gradient(p, &s->K);
+    if (!st)
+        st = dyn_roll_gradient(p, &s->rho);
+    if (!st)
+        st = modes_compute(p, u0, &s->modes);
+    for (int q = 0; q < DYN_Q_COUNT && !st; q++)
+        st = dyn_peak(run, (enum dyn_quantity)q, &s->pk[q]);
+    if (st)
+        return st;
+    s->have_overshoot = a->m.kind == MANEUVER_STEP || a->m.kind == MANEUVER_RAMP;
+    s->os_r = overshoot(s->pk[DYN_Q_R].value, s->ss.r);
+    s->os_phi = overshoot(s->pk[DYN_Q_PHI].value, s->ss.phi);
+    s->os_ay = overshoot(s->pk[DYN_Q_AY_G].value, s->ss.ay);
+    s->os_phi_qs = overshoot(s->pk[DYN_Q_PHI_QS].value, s->ss.phi);
+    s->os_ay_qs = overshoot(s->pk[DYN_Q_AY_QS].value, s->ss.ay);
+    s->min_load = HUGE_VAL;
+    for (size_t k = 0; k < run->n; k++)
+        for (int i = 0; i < 2; i++)
+            for (int j = 0; j < 2; j++)
+                if (run->s[k].Z[i][j] < s->min_load) {
+                    s->min_load = run->s[k].Z[i][j];
+                    s->min_axle = i;
+                    s->min_side = j;
+                    s->min_t = run->s[k].t;
+                }
+    return RB_OK;
+}
+
+static const char *maneuver_label(const struct sim_args *a)
+{
+    return a->steer_file ? "csv" : maneuver_kind_name(a->m.kind);
+}
+
+static const struct {
+    enum dyn_quantity q;
+    const char *key;
+} peak_keys[] = {
+    {DYN_Q_R, "r"},       {DYN_Q_BETA, "beta"}, {DYN_Q_PHI, "phi"},       {DYN_Q_PHIDOT, "phidot"},
+    {DYN_Q_THETA, "theta"}, {DYN_Q_AY_M, "ay_M"}, {DYN_Q_AY_G, "ay_G"},   {DYN_Q_DZ1, "dZ1"},
+    {DYN_Q_DZ2, "dZ2"},   {DYN_Q_DZ, "dZ"},     {DYN_Q_PHI_QS, "phi_qs"}, {DYN_Q_AY_QS, "ay_qs"},
+    {DYN_Q_R_QS, "r_qs"},
+};
+
+static void kv_or_null(struct json *j, const char *key, bool have, double v)
+{
+    json_key(j, key);
+    if (have)
+        json_number(j, v);
+    else
+        json_null(j);
+}
+
+static void write_json(const struct sim_args *a, const struct dyn_run *run,
+                       const struct summary *s, const struct vehicle *veh)
+{
+    struct json j;
+    json_init(&j, stdout);
+    json_object(&j);
+    json_kv_string(&j, "maneuver", maneuver_label(a));
+    json_kv_string(&j, "vehicle", veh->name ? veh->name : "");
+    json_kv_number(&j, "speed", a->speed_kmh / 3.6);
+    json_kv_number(&j, "steer", a->steer_file ? s->delta_ref : a->m.amplitude);
+    json_kv_number(&j, "duration", a->duration);
+    json_kv_number(&j, "rate", a->rate);
+    json_kv_number(&j, "ax", a->ax);
+    json_key(&j, "options");
+    json_array(&j);
+    for (int i = 0; i < DYN_OPTION_COUNT; i++)
+        if (a->options & (1u << i))
+            json_string(&j, dyn_option_name(1u << i));
+    json_end(&j);
+    json_key(&j, "samples");
+    json_int(&j, (long)run->n);
+    json_key(&j, "steady_state");
+    json_object(&j);
+    json_kv_number(&j, "delta", s->delta_ref);
+    json_kv_number(&j, "v", s->ss.v);
+    json_kv_number(&j, "r", s->ss.r);
+    json_kv_number(&j, "beta", s->ss.beta);
+    json_kv_number(&j, "phi", s->ss.phi);
+    json_kv_number(&j, "ay", s->ss.ay);
+    json_end(&j);
+    json_kv_number(&j, "understeer_gradient", s->K);
+    json_kv_number(&j, "roll_gradient", s->rho);
+    sim_json_modes(&j, &s->modes);
+    json_key(&j, "peaks");
+    json_object(&j);
+    for (size_t i = 0; i < sizeof peak_keys / sizeof peak_keys[0]; i++) {
+        json_key(&j, peak_keys[i].key);
+        json_object(&j);
+        json_kv_number(&j, "value", s->pk[peak_keys[i].q].value);
+        json_kv_number(&j, "t", s->pk[peak_keys[i].q].t);
+        json_end(&j);
+    }
+    json_end(&j);
+    json_key(&j, "overshoot");
+    json_object(&j);
+    kv_or_null(&j, "r", s->have_overshoot, s->os_r);
+    kv_or_null(&j, "phi", s->have_overshoot, s->os_phi);
+    kv_or_null(&j, "ay", s->have_overshoot, s->os_ay);
+    kv_or_null(&j, "phi_qs", s->have_overshoot, s->os_phi_qs);
+    kv_or_null(&j, "ay_qs", s->have_overshoot, s->os_ay_qs);
+    json_end(&j);
+    json_key(&j, "min_wheel_load");
+    json_object(&j);
+    json_kv_string(&j, "wheel", dyn_wheel_name(s->min_axle, s->min_side));
+    json_kv_number(&j, "value", s->min_load);
+    json_kv_number(&j, "t", s->min_t);
+    json_end(&j);
+    json_key(&j, "liftoff");
+    json_array(&j);
+    for (size_t i = 0; i < run->n_liftoff; i++) {
+        json_object(&j);
+        json_kv_string(&j, "wheel", dyn_wheel_name(run->liftoff[i].axle, run->liftoff[i].side));
+        json_kv_number(&j, "t", run->liftoff[i].t);
+        json_end(&j);
+    }
+    json_end(&j);
+    json_key(&j, "linear_valid");
+    json_bool(&j, run->n_liftoff == 0);
+    json_end(&j);
+}
+
+static void print_peak(const char *label, const struct dyn_peak *p, double scale,
+                       const char *unit)
+{
+    printf("  %-30s %9.3f %-6s at %6.3f s\n", label, p->value * scale, unit, p->t);
+}
+
+static void print_text(const struct sim_args *a, const struct dyn_run *run,
+                       const struct summary *s, const struct vehicle *veh)
+{
+    const double R2D = cli_rad2deg(1);
+    printf("Simulation: %s steer", maneuver_label(a));
+    if (a->steer_file)
+        printf(" from %s", a->steer_file);
+    else
+        printf(" %.3g deg", a->steer_deg);
+    printf(" at %.4g km/h", a->speed_kmh);
+    if (a->ax != 0)
+        printf(", a_x = %.3g m/s^2", a->ax);
+    printf(", %.4g s at %.4g Hz (%zu samples)\n", a->duration, a->rate, run->n);
+    printf("Vehicle: %s\n", veh->name ? veh->name : "(unnamed)");
+    printf("Options:");
+    if (!a->options)
+        printf(" none (as in the book)");
+    for (int i = 0; i < DYN_OPTION_COUNT; i++)
+        if (a->options & (1u << i))
+            printf(" %s", dyn_option_name(1u << i));
+    printf("\n\n");
+    printf("Steady state holding %.3g deg at %.4g km/h:\n", s->delta_ref * R2D, a->speed_kmh);
+    printf("  yaw rate r %.3f deg/s, sideslip beta %.3f deg, roll phi %.3f deg,\n"
+           "  lateral acceleration %.3f m/s^2 (%.3f g)\n",
+           s->ss.r * R2D, s->ss.beta * R2D, s->ss.phi * R2D, s->ss.ay, s->ss.ay / VEHICLE_G);
+    printf("  understeer gradient K %.4g s^2/m^2, roll gradient %.3f deg/g\n\n", s->K,
+           s->rho * VEHICLE_G * R2D);
+    printf("Modes at %.4g km/h:\n", a->speed_kmh);
+    sim_print_modes(&s->modes, "  ");
+    printf("\nPeaks (largest magnitude):\n");
+    print_peak("yaw rate r", &s->pk[DYN_Q_R], R2D, "deg/s");
+    print_peak("yaw rate r, quasi-static", &s->pk[DYN_Q_R_QS], R2D, "deg/s");
+    print_peak("sideslip beta", &s->pk[DYN_Q_BETA], R2D, "deg");
+    print_peak("roll phi", &s->pk[DYN_Q_PHI], R2D, "deg");
+    print_peak("roll phi, quasi-static", &s->pk[DYN_Q_PHI_QS], R2D, "deg");
+    print_peak("roll rate", &s->pk[DYN_Q_PHIDOT], R2D, "deg/s");
+    if (a->ax != 0)
+        print_peak("pitch theta (nose down > 0)", &s->pk[DYN_Q_THETA], R2D, "deg");
+    print_peak("lateral acceleration of G", &s->pk[DYN_Q_AY_G], 1, "m/s^2");
+    print_peak("lateral accel., quasi-static", &s->pk[DYN_Q_AY_QS], 1, "m/s^2");
+    print_peak("front load transfer dZ1", &s->pk[DYN_Q_DZ1], 1, "N");
+    print_peak("rear load transfer dZ2", &s->pk[DYN_Q_DZ2], 1, "N");
+    if (a->ax != 0)
+        print_peak("longitudinal transfer dZ", &s->pk[DYN_Q_DZ], 1, "N");
+    if (s->have_overshoot)
+        printf("\nOvershoot over the steady state: r %+.1f %%, phi %+.1f %%, a_y %+.1f %%\n"
+               "  quasi-static model: phi %+.1f %%, a_y %+.1f %%\n",
+               100 * s->os_r, 100 * s->os_phi, 100 * s->os_ay, 100 * s->os_phi_qs,
+               100 * s->os_ay_qs);
+    printf("\nLowest wheel load: %s, %.0f N at %.3f s\n",
+           dyn_wheel_name(s->min_axle, s->min_side), s->min_load, s->min_t);
+    for (size_t i = 0; i < run->n_liftoff; i++)
+        printf("Lift-off: the %s wheel's load reaches zero at t = %.3f s\n",
+               dyn_wheel_name(run->liftoff[i].axle, run->liftoff[i].side), run->liftoff[i].t);
+    if (run->n_liftoff)
+        printf("The linear model is outside its validity from t = %.3f s on: a wheel cannot\n"
+               "pull the road, and the results after that time are not physical.\n",
+               run->liftoff[0].t);
+}
+
+static int write_csv_stream(FILE *f, const struct dyn_run *run)
+{
+    for (int q = 0; q < DYN_Q_COUNT; q++)
+        fprintf(f, "%s%s", q ? "," : "", dyn_column((enum dyn_quantity)q)->name);
+    fputc('\n', f);
+    for (size_t k = 0; k < run->n; k++) {
+        for (int q = 0; q < DYN_Q_COUNT; q++)
+            /* + 0.0 turns a negative zero into 0 */
+            fprintf(f, "%s%.10g", q ? "," : "",
+                    dyn_sample_value(&run->s[k], (enum dyn_quantity)q) + 0.0);
+        fputc('\n', f);
+    }
+    return ferror(f) ? -1 : 0;
+}
+
+static int write_csv(const char *path, const struct dyn_run *run)
+{
+    if (strcmp(path, "-") == 0)
+        return write_csv_stream(stdout, run) || fflush(stdout)
+                   ? cli_io_error("simulate: cannot write the CSV to standard output")
+                   : 0;
+    struct outfile of;
+    if (outfile_open(&of, path))
+        return cli_io_error("simulate: %s: %s", path, strerror(errno));
+    if (write_csv_stream(of.fp, run)) {
+        int e = errno;
+        outfile_abort(&of);
+        return cli_io_error("simulate: %s: %s", path, strerror(e));
+    }
+    if (outfile_commit(&of))
+        return cli_io_error("simulate: %s: %s", path, strerror(errno));
+    return 0;
+}
+
+/* `--plot FILE`: the run's time histories, drawn like the "plot-step" figure. */
+static int write_plot(const struct sim_args *a, const struct dyn_run *run)
+{
+    char title[160];
+    if (a->steer_file)
+        snprintf(title, sizeof title, "Steer from %s at %g km/h", a->steer_file, a->speed_kmh);
+    else
+    {
+        const char *kind = maneuver_kind_name(a->m.kind);
+        const char *words = strcmp(kind, "step") == 0   ? "Step steer"
+                            : strcmp(kind, "ramp") == 0 ? "Ramp steer"
+                            : strcmp(kind, "sine") == 0 ? "Sine steer"
+                                                        : "Sine with dwell";
+        snprintf(title, sizeof title, "%s of %g\u00b0 at %g km/h", words, a->steer_deg,
+                 a->speed_kmh);
+    }
+    struct scene sc;
+    scene_init(&sc, 0, 0);
+    enum rb_status st = fig_plot_run(run, title, &sc);
+    if (st) {
+        scene_free(&sc);
+        return cli_error("simulate: --plot: %s", rb_strerror(st));
+    }
+    struct fig_meta meta = {
+        .title = title,
+        .description = "Time histories of roll angle, lateral acceleration and lateral load "
+                       "transfers of a rollab simulation, with roll inertia and without it "
+                       "(quasi-static roll).",
+        .source = "computed by rollab after Guiggiani, The Science of Vehicle Dynamics, "
+                  "Sections 9.7-9.8",
+    };
+    st = render_scene_to_file(&sc, &meta, a->plot_file, render_format_from_path(a->plot_file),
+                              150);
+    scene_free(&sc);
+    if (st)
+        return cli_io_error("simulate: --plot: cannot write %s: %s", a->plot_file,
+                            errno ? strerror(errno) : rb_strerror(st));
+    return 0;
+}
+
+int cmd_simulate(int argc, char **argv)
+{
+    struct sim_args a;
+    int rc = parse(argc, argv, &a);
+    if (rc >= 0) {
+        maneuver_free(&a.m);
+        return rc;
+    }
+    struct vehicle veh;
+    struct dyn_params p;
+    rc = sim_load_params(a.vehicle_file, a.options, "simulate", &veh, &p);
+    if (rc) {
+        maneuver_free(&a.m);
+        return rc;
+    }
+    struct dyn_sim_opts o = {
+        .speed = a.speed_kmh / 3.6, .ax = a.ax, .duration = a.duration, .rate = a.rate,
+    };
+    struct dyn_run run;
+    enum rb_status st = dyn_simulate(&p, &a.m, &o, &run);
+    if (st == RB_ENOMEM)
+        rc = cli_io_error("simulate: out of memory");
+    else if (st == RB_EDIVERGE)
+        rc = cli_error("simulate: the solution grows without bound: the car is unstable at "
+                       "%g km/h (see 'rollab calc modes')",
+                       a.speed_kmh);
+    else if (st)
+        rc = cli_error("simulate: %s", rb_strerror(st));
+    struct summary s;
+    if (!rc && (st = summarise(&p, &a, &run, &s)))
+        rc = st == RB_ENOSOLUTION
+                 ? cli_error("simulate: no steady state exists at %g km/h (the critical "
+                             "speed of an oversteering car)",
+                             a.speed_kmh)
+                 : cli_error("simulate: %s", rb_strerror(st));
+    if (!rc && a.csv_file)
+        rc = write_csv(a.csv_file, &run);
+    if (!rc && a.plot_file)
+        rc = write_plot(&a, &run);
+    if (!rc && a.json)
+        write_json(&a, &run, &s, &veh);
+    else if (!rc && !a.csv_file && !a.plot_file)
+        print_text(&a, &run, &s, &veh);
+    if (st == RB_OK)
+        dyn_run_free(&run);
+    maneuver_free(&a.m);
+    return rc;
+}

@@ -1,0 +1,295 @@
+/* cmd_vehicle.c - `rollab vehicle` (the parameter file: --dump, --help) and
+ * `rollab calc vehicle` (d, H, the vehicle invariant point, static loads and the
+ * steady-state roll gradient; model/vip.h, Section 9.5.2, eq. 9.48). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "dynamics.h"
+#include "commands.h"
+#include "json.h"
+#include "params.h"
+#include "vehicle_opt.h"
+#include "vip.h"
+
+static const char vehicle_help_head[] =
+    "Usage: rollab vehicle --dump [--vehicle FILE]\n"
+    "       rollab vehicle --help\n"
+    "\n"
+    "Print the vehicle (the built-in car, or FILE after checking it) as a parameter\n"
+    "file.  Its output loads back unchanged: rollab vehicle --dump > car.ini, edit,\n"
+    "then pass --vehicle car.ini to any command.\n"
+    "\n"
+    "Options:\n"
+    "  -d, --dump           print the parameter file on stdout\n"
+    "  -v, --vehicle FILE   load FILE instead of the built-in car\n"
+    "  -h, --help           this help\n"
+    "\n"
+    "The file (INI): sections [vehicle], [front], [rear]; 'key = value' lines;\n"
+    "comment lines start with '#' or ';'.  Keys are case-sensitive.  SI units;\n"
+    "keys ending in _deg are degrees.  Hardpoints are 'y, z' in metres for the LEFT\n"
+    "wheel in the body frame at rest (y left of the centre line, z above the road);\n"
+    "the right wheel mirrors them.  The wheel centre follows from t, tyre_radius and\n"
+    "static_camber_deg (the contact point is at y = t/2 on the road).\n";
+
+static const char vehicle_help_tail[] =
+    "\n"
+    "A bad file is refused with one line 'rollab: FILE:LINE: reason' and exit\n"
+    "status 2: unknown section or key, duplicate or missing key, a value that is not\n"
+    "a finite number, zero or negative masses, inertias, lengths or stiffnesses,\n"
+    "hardpoints that make an impossible linkage (checked at +-5 deg of roll), or a\n"
+    "car statically unstable in roll, k_phi1 + k_phi2 <= m g (h - d).\n";
+
+static void print_keys(void)
+{
+    const struct params_key *k;
+    const char *sec = "";
+    for (size_t i = 0; (k = params_key(i)) != NULL; i++) {
+        if (strcmp(sec, k->section) != 0) {
+            sec = k->section;
+            printf("\n%s\n", strcmp(sec, "vehicle") == 0 ? "[vehicle]" : "[front] and [rear]");
+        }
+        char unit[32], line[256];
+        snprintf(unit, sizeof unit, "%s", k->unit[0] ? k->unit : "-");
+        int n = snprintf(line, sizeof line, "  %-18s %-10s %s", k->name, unit, k->what);
+        /* keep the table within 80 columns: the requirement goes on its own line */
+        if (n + 3 + (int)strlen(k->need) <= 79)
+            printf("%s (%s)\n", line, k->need);
+        else
+            printf("%s\n%32s(%s)\n", line, "", k->need);
+    }
+}
+
+static int dump(const struct vehicle *v)
+{
+    size_t n = params_dump(v, NULL, 0);
+    char *buf = malloc(n + 1);
+    if (!buf)
+        return cli_io_error("out of memory");
+    params_dump(v, buf, n + 1);
+    fwrite(buf, 1, n, stdout);
+    free(buf);
+    if (fflush(stdout) != 0 || ferror(stdout))
+        return cli_io_error("vehicle: cannot write the dump");
+    return EXIT_DONE;
+}
+
+int cmd_vehicle(int argc, char **argv)
+{
+    static const struct option longopts[] = {
+        {"dump", no_argument, NULL, 'd'},
+        {"vehicle", required_argument, NULL, 'v'},
+        {"help", no_argument, NULL, 'h'},
+        {NULL, 0, NULL, 0},
+    };
+    const char *path = NULL;
+    bool want_dump = false;
+    int c;
+    while ((c = cli_getopt(argc, argv, "dv:h", longopts, "vehicle")) != -1) {
+        switch (c) {
+        case 'd': want_dump = true; break;
+        case 'v': path = optarg; break;
+        case 'h':
+            fputs(vehicle_help_head, stdout);
+            print_keys();
+            fputs(vehicle_help_tail, stdout);
+            return EXIT_DONE;
+        default: return EXIT_USAGE;
+        }
+    }
+    if (cli_no_operands(argc, argv, "vehicle"))
+        return EXIT_USAGE;
+    if (!want_dump)
+        return cli_error("vehicle: nothing to do: say --dump (see 'rollab vehicle --help')");
+    struct vehicle v;
+    int st = vehicle_opt_load(path, &v);
+    if (st)
+        return st;
+    return dump(&v);
+}
+
+/* ---- rollab calc vehicle ------------------------------------------------------------ */
+
+static const char calc_vehicle_help[] =
+    "Usage: rollab calc vehicle [--vehicle FILE] [--json]\n"
+    "\n"
+    "The vehicle-level roll quantities of Section 9.5.2: the no-roll centre heights\n"
+    "q1, q2 of the two axles, the height d of the vehicle invariant point M on the\n"
+    "no-roll axis below G (d = (q1 a2 + q2 a1)/l), H = h - d, the road point O1\n"
+    "below M, the static axle and wheel loads, and the steady-state roll gradient\n"
+    "dphi/da_y = m H / (k_phi1 + k_phi2 - m g H) (eq. 9.48 with no derivatives),\n"
+    "and the understeer gradient K = m (a2/C1 - a1/C2) / l^2 of the bicycle model.\n"
+    "Text in degrees; JSON in SI.\n"
+    "\n"
+    "Options:\n"
+    "  -v, --vehicle FILE   a parameter file (default: the built-in car)\n"
+    "      --json           JSON instead of text\n"
+    "  -h, --help           this help\n"
+    "\n"
+    "JSON keys (SI):\n"
+    "  \"params\"         {m, h, a1, a2, Jx, Jy, Jz, Jzx, t1, t2, q1, q2, k_phi1,\n"
+    "                   k_phi2, c_phi1, c_phi2, C1, C2}: 1 = front, 2 = rear\n"
+    "  \"l\"              wheelbase a1 + a2, m\n"
+    "  \"d\"              height of M above the road, m\n"
+    "  \"H\"              h - d, m\n"
+    "  \"vip\"            {\"G\", \"M\", \"O1\", \"Q1\", \"Q2\"}: [x, z] in m, side view,\n"
+    "                   x from G (forward positive), z above the road\n"
+    "  \"Z1\", \"Z2\"       static axle loads, N\n"
+    "  \"wheel_loads\"    [[front left, front right], [rear left, rear right]], N\n"
+    "  \"k_phi\"          k_phi1 + k_phi2, N m/rad\n"
+    "  \"k_e\"            k_phi - m g H, N m/rad\n"
+    "  \"roll_gradient\"  dphi/da_y, rad per m/s^2 (null if unstable in roll)\n"
+    "  \"understeer_gradient\"  K of delta = (l/R)(1 + K u^2), s^2/m^2\n"
+    "  \"characteristic_speed\" 1/sqrt(K), m/s (null unless K > 0)\n";
+
+enum { OPT_JSON = 256 };
+
+static void json_point(struct json *j, const char *key, struct vip_point p)
+{
+    double v[2] = {p.x, p.z};
+    json_kv_numbers(j, key, v, 2);
+}
+
+int cmd_calc_vehicle(int argc, char **argv)
+{
+    static const struct option longopts[] = {
+        {"vehicle", required_argument, NULL, 'v'},
+        {"json", no_argument, NULL, OPT_JSON},
+        {"help", no_argument, NULL, 'h'},
+        {NULL, 0, NULL, 0},
+    };
+    const char *path = NULL;
+    bool json = false;
+    int c;
+    while ((c = cli_getopt(argc, argv, "v:h", longopts, "calc vehicle")) != -1) {
+        switch (c) {
+        case 'v': path = optarg; break;
+        case OPT_JSON: json = true; break;
+        case 'h': return cli_help(calc_vehicle_help);
+        default: return EXIT_USAGE;
+        }
+    }
+    if (cli_no_operands(argc, argv, "calc vehicle"))
+        return EXIT_USAGE;
+    struct vehicle v;
+    int st = vehicle_opt_load(path, &v);
+    if (st)
+        return st;
+    struct vip r;
+    enum rb_status rs = vip_compute(&v, &r);
+    if (rs)
+        return cli_error("calc vehicle: %s", rb_strerror(rs));
+    double grad = NAN;
+    bool stable = vip_roll_gradient(&v, &grad) == RB_OK;
+    double w1 = r.Z1 / 2, w2 = r.Z2 / 2;
+    struct dyn_params dp;
+    double K = NAN;
+    bool have_K = dyn_params_from_vehicle(&v, &dp) == RB_OK &&
+                  dyn_understeer_gradient(&dp, &K) == RB_OK;
+
+    if (json) {
+        struct json j;
+        json_init(&j, stdout);
+        json_object(&j);
+        json_key(&j, "params");
+        json_object(&j);
+        const struct {
+            const char *k;
+            double v;
+        } p[] = {
+            {"m", v.m},
+            {"h", v.h},
+            {"a1", v.a1},
+            {"a2", v.a2},
+            {"Jx", v.Jx},
+            {"Jy", v.Jy},
+            {"Jz", v.Jz},
+            {"Jzx", v.Jzx},
+            {"t1", v.front.t},
+            {"t2", v.rear.t},
+            {"q1", r.q1},
+            {"q2", r.q2},
+            {"k_phi1", v.front.k_phi},
+            {"k_phi2", v.rear.k_phi},
+            {"c_phi1", v.front.c_phi},
+            {"c_phi2", v.rear.c_phi},
+            {"C1", v.front.C},
+            {"C2", v.rear.C},
+        };
+        for (size_t i = 0; i < sizeof p / sizeof p[0]; i++)
+            json_kv_number(&j, p[i].k, p[i].v);
+        json_end(&j);
+        json_kv_number(&j, "l", r.l);
+        json_kv_number(&j, "d", r.d);
+        json_kv_number(&j, "H", r.H);
+        json_key(&j, "vip");
+        json_object(&j);
+        json_point(&j, "G", r.G);
+        json_point(&j, "M", r.M);
+        json_point(&j, "O1", r.O1);
+        json_point(&j, "Q1", r.Q1);
+        json_point(&j, "Q2", r.Q2);
+        json_end(&j);
+        json_kv_number(&j, "Z1", r.Z1);
+        json_kv_number(&j, "Z2", r.Z2);
+        json_key(&j, "wheel_loads");
+        json_array(&j);
+        double wf[2] = {w1, w1}, wr[2] = {w2, w2};
+        json_numbers(&j, wf, 2);
+        json_numbers(&j, wr, 2);
+        json_end(&j);
+        json_kv_number(&j, "k_phi", r.k_phi);
+        json_kv_number(&j, "k_e", r.k_e);
+        json_key(&j, "roll_gradient");
+        if (stable)
+            json_number(&j, grad);
+        else
+            json_null(&j);
+        json_key(&j, "understeer_gradient");
+        if (have_K)
+            json_number(&j, K);
+        else
+            json_null(&j);
+        if (have_K)
+            json_kv_number(&j, "characteristic_speed", K > 0 ? sqrt(1 / K) : NAN);
+        json_end(&j);
+        return EXIT_DONE;
+    }
+
+    printf("Vehicle: %s\n\n", v.name ? v.name : "(unnamed)");
+    printf("  %-34s %10.1f kg\n", "mass m", v.m);
+    printf("  %-34s %10.3f m\n", "height of G, h", v.h);
+    printf("  %-34s %10.3f m   a2 %.3f m   l %.3f m\n", "G to front axle a1", v.a1, v.a2, r.l);
+    printf("  %-34s %10.3f m   rear t2 %.3f m\n", "front track t1", v.front.t, v.rear.t);
+    printf("\nNo-roll centres and the vehicle invariant point (Section 9.5.2)\n");
+    printf("  %-34s %10.4f m  (%s)\n", "front no-roll centre q1", r.q1,
+           vehicle_layout_name(v.front.layout));
+    printf("  %-34s %10.4f m  (%s)\n", "rear no-roll centre q2", r.q2,
+           vehicle_layout_name(v.rear.layout));
+    printf("  %-34s %10.4f m\n", "d = (q1 a2 + q2 a1)/l, height of M", r.d);
+    printf("  %-34s %10.4f m\n", "H = h - d (MG)", r.H);
+    printf("  %-34s %10.4f m  (right below G; O1 on the road below M)\n", "M above the road",
+           r.M.z);
+    printf("\nStatic loads\n");
+    printf("  %-34s %10.0f N   per wheel %.0f N\n", "front axle Z1 = m g a2/l", r.Z1, w1);
+    printf("  %-34s %10.0f N   per wheel %.0f N\n", "rear axle Z2 = m g a1/l", r.Z2, w2);
+    printf("\nRoll in a steady turn (eq. 9.48)\n");
+    printf("  %-34s %10.0f N m/rad\n", "k_phi1 + k_phi2", r.k_phi);
+    printf("  %-34s %10.0f N m/rad\n", "k_phi - m g H", r.k_e);
+    if (stable)
+        printf("  %-34s %10.4f deg per m/s^2  (%.2f deg per g)\n", "roll gradient dphi/da_y",
+               cli_rad2deg(grad), cli_rad2deg(grad) * VEHICLE_G);
+    else
+        printf("  %-34s %10s  (statically unstable in roll)\n", "roll gradient dphi/da_y", "-");
+    if (have_K) {
+        printf("\nSteady-state handling (bicycle model, rigid tyres on the axles)\n");
+        printf("  %-34s %10.3g s^2/m^2  (%s)\n", "understeer gradient K", K,
+               K > 0 ? "understeering" : K < 0 ? "oversteering" : "neutral");
+        if (K > 0)
+            printf("  %-34s %10.1f km/h\n", "characteristic speed 1/sqrt(K)",
+                   3.6 * sqrt(1 / K));
+    }
+    return EXIT_DONE;
+}

@@ -1,0 +1,656 @@
+/* tui.c - the player's loop, key table, help screen, colours and terminal
+ * set-up and tear-down (see tui.h). */
+#include "tui.h"
+
+#include <errno.h>
+#include <langinfo.h>
+#include <locale.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "curses_compat.h"
+
+#define M (1u << VIEW_MENU)
+#define L (1u << VIEW_LESSON)
+#define H (1u << VIEW_HELP)
+
+/* The one key table: the loop and the help screen both read it. */
+const struct tui_key tui_keys[] = {
+    {KEY_UP, "Up", ACT_UP, M | L},
+    {'k', "k", ACT_UP, M | L},
+    {KEY_DOWN, "Down", ACT_DOWN, M | L},
+    {'j', "j", ACT_DOWN, M | L},
+    {KEY_PPAGE, "PgUp", ACT_PGUP, L},
+    {KEY_NPAGE, "PgDn", ACT_PGDN, L},
+    {KEY_LEFT, "Left", ACT_DEC, L},
+    {'-', "-", ACT_DEC, L},
+    {KEY_RIGHT, "Right", ACT_INC, L},
+    {'+', "+", ACT_INC, L},
+    {'=', "=", ACT_INC, L},
+    {'\t', "Tab", ACT_FOCUS_NEXT, L},
+    {KEY_BTAB, "Shift-Tab", ACT_FOCUS_PREV, L},
+    {'n', "n", ACT_NEXT, L},
+    {' ', "Space", ACT_NEXT, L},
+    {'p', "p", ACT_PREV, L},
+    {'h', "h", ACT_HINT, L},
+    {'\n', "Enter", ACT_ENTER, M | L},
+    {'\r', "Enter", ACT_ENTER, M | L},
+    {KEY_ENTER, "Enter", ACT_ENTER, M | L},
+    {KEY_RIGHT, "Right", ACT_ENTER, M},
+    {'l', "l", ACT_ENTER, M},
+    {'0', "0", ACT_RESET, L},
+    {'?', "?", ACT_HELP, M | L},
+    {'q', "q", ACT_BACK, M | L | H},
+    {27, "Esc", ACT_BACK, M | L | H},
+    {'Q', "Q", ACT_QUIT, M | L | H},
+    {12, "Ctrl-L", ACT_REDRAW, M | L | H},
+};
+const size_t tui_key_count = sizeof tui_keys / sizeof tui_keys[0];
+
+#undef M
+#undef L
+#undef H
+
+const char *tui_action_help(enum action a)
+{
+    switch (a) {
+    case ACT_UP: return "scroll up / previous lesson";
+    case ACT_DOWN: return "scroll down / next lesson";
+    case ACT_PGUP: return "scroll a page up";
+    case ACT_PGDN: return "scroll a page down";
+    case ACT_DEC: return "lower the value";
+    case ACT_INC: return "raise the value";
+    case ACT_FOCUS_NEXT: return "next value";
+    case ACT_FOCUS_PREV: return "previous value";
+    case ACT_NEXT: return "next step";
+    case ACT_PREV: return "previous step";
+    case ACT_HINT: return "show the hint";
+    case ACT_ENTER: return "open / answer";
+    case ACT_RESET: return "reset the values";
+    case ACT_HELP: return "this help";
+    case ACT_BACK: return "back / quit";
+    case ACT_QUIT: return "quit at once";
+    case ACT_REDRAW: return "redraw the screen";
+    default: return "";
+    }
+}
+
+enum action tui_key_action(int key, enum view v)
+{
+    for (size_t i = 0; i < tui_key_count; i++)
+        if (tui_keys[i].key == key && (tui_keys[i].views & (1u << v)))
+            return tui_keys[i].action;
+    return ACT_NONE;
+}
+
+/* --- colours ----------------------------------------------------------------- */
+
+enum { PAIR_ROLE = 1, PAIR_UI = PAIR_ROLE + ROLE_COUNT };
+
+struct colour {
+    short fg;
+    int attr;      /* with colour */
+    int mono;      /* without */
+};
+
+static const struct colour role_colours[ROLE_COUNT] = {
+    [ROLE_DEFAULT] = {-1, 0, 0},
+    [ROLE_BODY] = {COLOR_CYAN, A_BOLD, A_BOLD},
+    [ROLE_LINK] = {COLOR_YELLOW, 0, 0},
+    [ROLE_WHEEL] = {-1, A_BOLD, A_BOLD},
+    [ROLE_ROAD] = {-1, 0, A_DIM},
+    [ROLE_REFERENCE] = {COLOR_BLUE, 0, A_DIM},
+    [ROLE_AXIS] = {COLOR_GREEN, 0, 0},
+    [ROLE_POINT] = {COLOR_MAGENTA, A_BOLD, A_BOLD},
+    [ROLE_VECTOR] = {COLOR_RED, 0, 0},
+    [ROLE_DIMENSION] = {COLOR_YELLOW, 0, 0},
+    [ROLE_HIGHLIGHT] = {COLOR_RED, A_BOLD, A_BOLD},
+    [ROLE_PLOT_1] = {COLOR_CYAN, A_BOLD, A_BOLD},
+    [ROLE_PLOT_2] = {COLOR_RED, A_BOLD, 0},
+    [ROLE_PLOT_3] = {COLOR_GREEN, 0, A_DIM},
+    [ROLE_PLOT_4] = {COLOR_YELLOW, 0, A_UNDERLINE},
+    [ROLE_TEXT] = {-1, 0, 0},
+};
+
+static const struct colour ui_colours[UI_COUNT] = {
+    [UI_HEADER] = {-1, A_REVERSE | A_BOLD, A_REVERSE | A_BOLD},
+    [UI_FOOTER] = {-1, A_REVERSE, A_REVERSE},
+    [UI_KEY] = {-1, A_REVERSE | A_BOLD, A_REVERSE | A_BOLD},
+    [UI_FOCUS] = {COLOR_YELLOW, A_BOLD | A_REVERSE, A_REVERSE},
+    [UI_GOOD] = {COLOR_GREEN, A_BOLD, A_BOLD},
+    [UI_BAD] = {COLOR_RED, A_BOLD, A_BOLD | A_UNDERLINE},
+    [UI_DIM] = {-1, A_DIM, A_DIM},
+    [UI_TITLE] = {COLOR_CYAN, A_BOLD, A_BOLD},
+};
+
+static void colours_init(struct app *a)
+{
+    const char *nc = getenv("NO_COLOR");
+    a->color = !(nc && *nc) && has_colors();
+    if (!a->color)
+        return;
+    start_color();
+    use_default_colors();
+    for (int r = 0; r < ROLE_COUNT; r++)
+        init_pair((short)(PAIR_ROLE + r), role_colours[r].fg, -1);
+    for (int u = 0; u < UI_COUNT; u++)
+        init_pair((short)(PAIR_UI + u), ui_colours[u].fg, -1);
+}
+
+int tui_role_attr(const struct app *a, enum scene_role role)
+{
+    if (role >= ROLE_COUNT)
+        role = ROLE_DEFAULT;
+    if (!a->color)
+        return role_colours[role].mono;
+    return (int)COLOR_PAIR(PAIR_ROLE + role) | role_colours[role].attr;
+}
+
+int tui_ui_attr(const struct app *a, enum ui_attr what)
+{
+    if (!a->color)
+        return ui_colours[what].mono;
+    return (int)COLOR_PAIR(PAIR_UI + what) | ui_colours[what].attr;
+}
+
+/* --- text helpers -------------------------------------------------------------- */
+
+static size_t u8len(const unsigned char *s)
+{
+    size_t n = *s < 0x80 ? 1 : *s >= 0xF0 ? 4 : *s >= 0xE0 ? 3 : *s >= 0xC0 ? 2 : 1;
+    for (size_t i = 1; i < n; i++)
+        if ((s[i] & 0xC0) != 0x80)
+            return 1;
+    return n;
+}
+
+static bool combining(const unsigned char *s, size_t n)
+{
+    if (n != 2)
+        return false;
+    unsigned cp = ((s[0] & 0x1Fu) << 6) | (s[1] & 0x3Fu);
+    return cp >= 0x300 && cp <= 0x36F;
+}
+
+int tui_text_width(const char *s)
+{
+    int w = 0;
+    for (const unsigned char *p = (const unsigned char *)s; *p;) {
+        size_t n = u8len(p);
+        if (*p != LESSON_EMPH_ON && *p != LESSON_EMPH_OFF && !combining(p, n))
+            w++;
+        p += n;
+    }
+    return w;
+}
+
+int tui_put(int y, int x, int w, const char *text, int attr, int emph_attr)
+{
+    int col = 0;
+    bool emph = false;
+    move(y, x);
+    attrset(attr);
+    for (const unsigned char *p = (const unsigned char *)text; *p;) {
+        size_t n = u8len(p);
+        if (*p == LESSON_EMPH_ON || *p == LESSON_EMPH_OFF) {
+            emph = *p == LESSON_EMPH_ON;
+            attrset(emph ? emph_attr : attr);
+            p++;
+            continue;
+        }
+        bool comb = combining(p, n);
+        if (!comb && col >= w)
+            break;
+        addnstr((const char *)p, (int)n);
+        if (!comb)
+            col++;
+        p += n;
+    }
+    attrset(A_NORMAL);
+    return col;
+}
+
+void tui_wrap(struct app *a, const char *text, int width, enum tline_style style, int indent)
+{
+    if (width < 10)
+        width = 10;
+    const char *p = text;
+    bool emph = false; /* carried over line breaks */
+    for (;;) {
+        /* one paragraph: up to "\n\n" or the end */
+        const char *end = strstr(p, "\n\n");
+        size_t plen = end ? (size_t)(end - p) : strlen(p);
+        char line[1024];
+        size_t ll = 0;
+        int lw = 0;
+        const char *w = p, *pe = p + plen;
+        bool first = true;
+        while (w < pe) {
+            while (w < pe && (*w == ' ' || *w == '\n'))
+                w++;
+            if (w >= pe)
+                break;
+            const char *we = w;
+            while (we < pe && *we != ' ' && *we != '\n')
+                we++;
+            char word[512];
+            size_t wl = (size_t)(we - w) < sizeof word - 1 ? (size_t)(we - w) : sizeof word - 1;
+            memcpy(word, w, wl);
+            word[wl] = '\0';
+            int ww = tui_text_width(word);
+            int avail = width - (first ? 0 : indent);
+            if (ll && lw + 1 + ww > avail) {
+                line[ll] = '\0';
+                struct tline *t = realloc(a->tlines, (a->ntlines + 1) * sizeof *t);
+                if (!t)
+                    return;
+                a->tlines = t;
+                char *s = malloc(ll + (size_t)indent + 3);
+                if (!s)
+                    return;
+                int pad = first ? 0 : indent;
+                memset(s, ' ', (size_t)pad);
+                memcpy(s + pad, line, ll + 1);
+                a->tlines[a->ntlines++] = (struct tline){s, style};
+                first = false;
+                ll = 0;
+                lw = 0;
+                if (emph && ll + 1 < sizeof line)
+                    line[ll++] = LESSON_EMPH_ON;
+            }
+            if (lw > 0 && ll + 1 < sizeof line) {
+                line[ll++] = ' ';
+                lw++;
+            }
+            for (size_t i = 0; i < wl && ll + 1 < sizeof line; i++) {
+                if (word[i] == LESSON_EMPH_ON)
+                    emph = true;
+                else if (word[i] == LESSON_EMPH_OFF)
+                    emph = false;
+                line[ll++] = word[i];
+            }
+            lw += ww;
+            w = we;
+        }
+        line[ll] = '\0';
+        if (ll) {
+            struct tline *t = realloc(a->tlines, (a->ntlines + 1) * sizeof *t);
+            if (!t)
+                return;
+            a->tlines = t;
+            char *s = malloc(ll + (size_t)indent + 3);
+            if (!s)
+                return;
+            int pad = first ? 0 : indent;
+            memset(s, ' ', (size_t)pad);
+            memcpy(s + pad, line, ll + 1);
+            a->tlines[a->ntlines++] = (struct tline){s, style};
+        }
+        if (!end)
+            break;
+        /* a blank line between paragraphs */
+        struct tline *t = realloc(a->tlines, (a->ntlines + 1) * sizeof *t);
+        if (!t)
+            return;
+        a->tlines = t;
+        char *s = strdup("");
+        if (!s)
+            return;
+        a->tlines[a->ntlines++] = (struct tline){s, style};
+        p = end + 2;
+    }
+}
+
+void tui_footer(const struct app *a, const char *keys)
+{
+    /* "key label" pairs separated by two spaces: keys in bold reverse */
+    int y = a->rows - 1, x = 0;
+    move(y, 0);
+    attrset(tui_ui_attr(a, UI_FOOTER));
+    for (int i = 0; i < a->cols - 1; i++) /* not the last cell: no scroll */
+        addch(' ');
+    const char *p = keys;
+    while (*p && x < a->cols) {
+        const char *sep = strstr(p, "  ");
+        size_t n = sep ? (size_t)(sep - p) : strlen(p);
+        char item[128];
+        snprintf(item, sizeof item, "%.*s", (int)n, p);
+        char *sp = strchr(item, ' ');
+        if (sp)
+            *sp = '\0';
+        x += tui_put(y, x, a->cols - x, " ", tui_ui_attr(a, UI_FOOTER), 0);
+        x += tui_put(y, x, a->cols - x, item, tui_ui_attr(a, UI_KEY), 0);
+        if (sp) {
+            x += tui_put(y, x, a->cols - x, " ", tui_ui_attr(a, UI_FOOTER), 0);
+            x += tui_put(y, x, a->cols - x, sp + 1, tui_ui_attr(a, UI_FOOTER), 0);
+        }
+        x += tui_put(y, x, a->cols - x, " ", tui_ui_attr(a, UI_FOOTER), 0);
+        p += n;
+        while (*p == ' ')
+            p++;
+    }
+    attrset(A_NORMAL);
+}
+
+void tui_save_progress(struct app *a)
+{
+    if (!a->progress.path[0])
+        return;
+    if (progress_save(&a->progress) != 0)
+        snprintf(a->status, sizeof a->status, "could not save progress to %.200s: %s",
+                 a->progress.path, strerror(errno));
+}
+
+/* --- help -------------------------------------------------------------------------- */
+
+/* The words of an action in one view (the table's help, made specific). */
+static const char *help_words(enum action act, enum view v)
+{
+    if (v == VIEW_MENU) {
+        switch (act) {
+        case ACT_UP: return "previous lesson";
+        case ACT_DOWN: return "next lesson";
+        case ACT_ENTER: return "open the lesson";
+        case ACT_BACK: return "quit";
+        default: break;
+        }
+    } else {
+        switch (act) {
+        case ACT_UP: return "scroll the text up";
+        case ACT_DOWN: return "scroll the text down";
+        case ACT_ENTER: return "answer (Esc cancels)";
+        case ACT_BACK: return "back to the menu";
+        default: break;
+        }
+    }
+    return tui_action_help(act);
+}
+
+/* One section of the help, generated from the key table, in a column. */
+static void help_section(const struct app *a, int *y, int x, int w, const char *title,
+                         enum view v)
+{
+    tui_put((*y)++, x, w, title, tui_ui_attr(a, UI_TITLE), 0);
+    for (int act = 1; act < ACT_COUNT && *y < a->rows - 1; act++) {
+        char keys[96] = "";
+        for (size_t i = 0; i < tui_key_count; i++) {
+            if ((int)tui_keys[i].action != act || !(tui_keys[i].views & (1u << v)))
+                continue;
+            if (strstr(keys, tui_keys[i].label)) /* Enter is bound three times */
+                continue;
+            size_t n = strlen(keys);
+            snprintf(keys + n, sizeof keys - n, "%s%s", n ? " " : "", tui_keys[i].label);
+        }
+        if (!keys[0])
+            continue;
+        tui_put(*y, x + 2, 14, keys, A_BOLD, 0);
+        tui_put((*y)++, x + 17, w - 17, help_words((enum action)act, v), A_NORMAL, 0);
+    }
+    (*y)++;
+}
+
+void tui_help_draw(const struct app *a)
+{
+    move(0, 0);
+    attrset(tui_ui_attr(a, UI_HEADER));
+    for (int i = 0; i < a->cols; i++)
+        addch(' ');
+    tui_put(0, 1, a->cols - 2, "rollab - keys", tui_ui_attr(a, UI_HEADER), 0);
+    /* two columns: the lesson's keys on the left, the menu's and the step's on the right */
+    int w = (a->cols - 3) / 2, yl = 2, yr = 2, xr = 2 + w + 1;
+    help_section(a, &yl, 1, w, "In a lesson", VIEW_LESSON);
+    help_section(a, &yr, xr, a->cols - xr - 1, "In the menu", VIEW_MENU);
+    if (a->help_from == VIEW_LESSON && a->set && a->lesson >= 0) {
+        const struct lesson_step *st = &a->set->lessons[a->lesson].steps[a->step];
+        bool any = false;
+        for (size_t i = 0; i < st->nadjust; i++)
+            any |= st->adjust[i].key_dec != 0;
+        if (any) {
+            tui_put(yr++, xr, w, "In this step", tui_ui_attr(a, UI_TITLE), 0);
+            for (size_t i = 0; i < st->nadjust && yr < a->rows - 2; i++) {
+                const struct lesson_adjust *ad = &st->adjust[i];
+                if (!ad->key_dec)
+                    continue;
+                char k[16], words[128];
+                snprintf(k, sizeof k, "%c %c", ad->key_dec, ad->key_inc);
+                snprintf(words, sizeof words, "lower / raise %s", st->scene->params[ad->param].key);
+                tui_put(yr, xr + 2, 14, k, A_BOLD, 0);
+                tui_put(yr++, xr + 17, a->cols - xr - 18, words, A_NORMAL, 0);
+            }
+            yr++;
+        }
+    }
+    if (yr < a->rows - 3) {
+        tui_put(yr++, xr, a->cols - xr - 1, "Answers", tui_ui_attr(a, UI_TITLE), 0);
+        tui_put(yr++, xr + 2, a->cols - xr - 3,
+                a->unicode ? "0.5  −0.5  30°  30 deg  0.52 rad" : "0.5  -0.5  30 deg  0.52 rad",
+                A_NORMAL, 0);
+    }
+    tui_footer(a, "any key  back to where you were");
+}
+
+/* --- layout --------------------------------------------------------------------------- */
+
+struct tui_layout tui_layout_for(const struct app *a)
+{
+    struct tui_layout l;
+    memset(&l, 0, sizeof l);
+    l.too_small = a->rows < TUI_MIN_ROWS || a->cols < TUI_MIN_COLS;
+    l.header = (struct rect){0, 0, 1, a->cols};
+    l.footer = (struct rect){a->rows - 1, 0, 1, a->cols};
+    l.status = (struct rect){a->rows - 2, 0, 1, a->cols};
+    if (a->view != VIEW_LESSON || !a->set || a->lesson < 0)
+        return l;
+    const struct lesson_step *st = &a->set->lessons[a->lesson].steps[a->step];
+    /* readouts: blocks side by side, wrapping into bands */
+    int rh = 0, band_h = 0, x = 0, avail = a->cols - 2;
+    for (size_t i = 0; i < a->nreadouts; i++) {
+        int w = a->readouts[i].width, h = a->readouts[i].nlines;
+        if (x > 0 && x + w > avail) {
+            rh += band_h + 1;
+            band_h = 0;
+            x = 0;
+        }
+        x += w + 4;
+        if (h > band_h)
+            band_h = h;
+    }
+    rh += band_h;
+    int body_h = a->rows - 3 - rh - (rh ? 1 : 0);
+    if (body_h < 8) { /* a tall readout on a short terminal: the scene keeps 8 rows */
+        rh = a->rows - 3 - 8 - 1;
+        body_h = 8;
+    }
+    int tw = a->cols * 2 / 5;
+    if (tw < 34)
+        tw = 34;
+    if (tw > 64)
+        tw = 64;
+    l.text = (struct rect){1, 1, body_h, tw};
+    int sx = tw + 3, sw = a->cols - sx - 1;
+    int nh = (int)st->nadjust;
+    l.controls = (struct rect){1 + body_h - nh, sx, nh, sw};
+    l.scene = (struct rect){1, sx, body_h - nh, sw};
+    l.readouts = (struct rect){a->rows - 2 - rh, 1, rh, a->cols - 2};
+    return l;
+}
+
+/* --- the loop ---------------------------------------------------------------------------- */
+
+static volatile sig_atomic_t got_signal;
+
+static void on_signal(int sig)
+{
+    got_signal = sig;
+}
+
+bool tui_locale_is_utf8(void)
+{
+    const char *cs = nl_langinfo(CODESET);
+    return cs && (strcmp(cs, "UTF-8") == 0 || strcmp(cs, "utf8") == 0);
+}
+
+const char *tui_terminal_problem(void)
+{
+    if (!isatty(STDIN_FILENO) || !isatty(STDOUT_FILENO))
+        return "standard input and output are not a terminal";
+    const char *term = getenv("TERM");
+    if (!term || !*term)
+        return "TERM is not set";
+    if (strcmp(term, "dumb") == 0)
+        return "TERM is 'dumb'";
+    return NULL;
+}
+
+static void draw(const struct app *a)
+{
+    erase();
+    if (a->rows < TUI_MIN_ROWS || a->cols < TUI_MIN_COLS) {
+        char line[128];
+        int y = a->rows / 2 - 2 > 0 ? a->rows / 2 - 2 : 0;
+        snprintf(line, sizeof line, "Terminal too small: %dx%d", a->cols, a->rows);
+        tui_put(y, 1, a->cols - 2, line, A_BOLD, A_BOLD);
+        snprintf(line, sizeof line, "rollab needs at least %dx%d.", TUI_MIN_COLS, TUI_MIN_ROWS);
+        tui_put(y + 1, 1, a->cols - 2, line, A_NORMAL, 0);
+        tui_put(y + 2, 1, a->cols - 2, "Enlarge the window, or press q to quit.", A_NORMAL, 0);
+    } else if (a->view == VIEW_HELP) {
+        tui_help_draw(a);
+    } else if (a->view == VIEW_LESSON) {
+        tui_lesson_draw(a);
+    } else {
+        tui_menu_draw(a);
+    }
+    refresh();
+}
+
+static void relayout(struct app *a)
+{
+    getmaxyx(stdscr, a->rows, a->cols);
+    if (a->view == VIEW_LESSON || (a->view == VIEW_HELP && a->help_from == VIEW_LESSON))
+        tui_lesson_refresh(a);
+    a->dirty = true;
+}
+
+static void handle_key(struct app *a, int ch)
+{
+    if (ch == KEY_RESIZE) {
+        relayout(a);
+        return;
+    }
+    if (a->rows < TUI_MIN_ROWS || a->cols < TUI_MIN_COLS) {
+        if (ch == 'q' || ch == 'Q' || ch == 27)
+            a->quit = true;
+        return;
+    }
+    if (a->view == VIEW_HELP) {
+        enum action act = tui_key_action(ch, VIEW_HELP);
+        if (act == ACT_QUIT)
+            a->quit = true;
+        else if (act != ACT_REDRAW)
+            a->view = a->help_from;
+        if (act == ACT_REDRAW)
+            clearok(curscr, TRUE);
+        a->dirty = true;
+        return;
+    }
+    /* typed answers and the step's own letters come before the table */
+    if (a->view == VIEW_LESSON && tui_lesson_key(a, ch))
+        return;
+    enum action act = tui_key_action(ch, a->view);
+    switch (act) {
+    case ACT_NONE: return;
+    case ACT_QUIT: a->quit = true; return;
+    case ACT_REDRAW:
+        clearok(curscr, TRUE);
+        a->dirty = true;
+        return;
+    case ACT_HELP:
+        a->help_from = a->view;
+        a->view = VIEW_HELP;
+        a->dirty = true;
+        return;
+    default: break;
+    }
+    if (a->view == VIEW_LESSON)
+        tui_lesson_handle(a, act);
+    else
+        tui_menu_handle(a, act);
+}
+
+static void install_signals(void)
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+    sigaction(SIGHUP, &sa, NULL);
+}
+
+int tui_run(struct lesson_set *set, int start_lesson)
+{
+    struct app a;
+    memset(&a, 0, sizeof a);
+    a.set = set;
+    a.lesson = -1;
+    a.unicode = tui_locale_is_utf8();
+
+    enum progress_load pl = progress_load(&a.progress, NULL);
+    if (pl == PROGRESS_CORRUPT) {
+        snprintf(a.status, sizeof a.status,
+                 "The progress file %.160s could not be read; starting afresh (it is replaced).",
+                 a.progress.path);
+        tui_save_progress(&a); /* replace it now, so it is reported only once */
+    }
+
+    SCREEN *scr = newterm(NULL, stdout, stdin);
+    if (!scr) {
+        progress_free(&a.progress);
+        fprintf(stderr, "rollab: cannot drive this terminal (TERM=%s); use 'rollab figures' "
+                        "for the drawings and 'rollab calc' for the numbers\n",
+                getenv("TERM") ? getenv("TERM") : "");
+        return 2;
+    }
+    set_term(scr);
+    install_signals();
+    cbreak();
+    noecho();
+    nonl();
+    keypad(stdscr, TRUE);
+    set_escdelay(25);
+    curs_set(0);
+    timeout(250); /* the timer tick: signals are noticed within a quarter second */
+    colours_init(&a);
+    getmaxyx(stdscr, a.rows, a.cols);
+    a.dirty = true;
+    if (start_lesson >= 0)
+        tui_lesson_open(&a, start_lesson);
+
+    while (!a.quit && !got_signal) {
+        if (a.dirty) {
+            draw(&a);
+            a.dirty = false;
+        }
+        int ch = getch();
+        if (ch == ERR)
+            continue;
+        handle_key(&a, ch);
+    }
+    tui_lesson_close(&a);
+    tui_save_progress(&a);
+    curs_set(1);
+    endwin();
+    delscreen(scr);
+    progress_free(&a.progress);
+    if (got_signal) {
+        int sig = got_signal;
+        signal(sig, SIG_DFL);
+        raise(sig);
+        return 128 + sig;
+    }
+    return 0;
+}

@@ -1,0 +1,165 @@
+/* tui.h - the lesson player: one state struct, one key table, one loop.
+ *
+ * Views (menu, lesson, help) each have x_draw(const struct app *) and
+ * x_handle(struct app *, enum action).  The loop waits for a key or a timer
+ * tick, maps the key through the one key table (tui_keys[], which also
+ * generates the help screen) to an action, lets the view update the state and
+ * redraws from the state when it is dirty.  Everything that draw needs (the
+ * built scene, the rasterised canvas, the wrapped text, the readouts) is
+ * computed in the handlers by tui_lesson_refresh(), so drawing never changes
+ * state.  Curses is started with newterm, never initscr, so that a terminal we
+ * cannot drive is a message, not an abort.
+ */
+#ifndef ROLLAB_TUI_H
+#define ROLLAB_TUI_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "canvas.h"
+#include "lesson.h"
+#include "progress.h"
+#include "readout.h"
+#include "scene.h"
+
+#define TUI_MIN_COLS 80
+#define TUI_MIN_ROWS 24
+
+enum action {
+    ACT_NONE = 0,
+    ACT_UP,         /* menu: previous lesson; lesson: scroll the text up */
+    ACT_DOWN,
+    ACT_DEC,        /* lower the chosen parameter */
+    ACT_INC,
+    ACT_FOCUS_NEXT, /* choose the next parameter */
+    ACT_FOCUS_PREV,
+    ACT_NEXT,       /* next step */
+    ACT_PREV,
+    ACT_HINT,
+    ACT_ENTER,      /* menu: open; lesson: answer the question */
+    ACT_RESET,      /* the step's parameters back to the lesson's values */
+    ACT_PGUP,
+    ACT_PGDN,
+    ACT_HELP,
+    ACT_BACK,       /* lesson -> menu, menu -> quit, help -> where it came from */
+    ACT_QUIT,
+    ACT_REDRAW,
+    ACT_COUNT
+};
+
+enum view { VIEW_MENU = 0, VIEW_LESSON, VIEW_HELP };
+
+/* One row of the key table. */
+struct tui_key {
+    int key;            /* curses key code or character */
+    const char *label;  /* how the help screen writes it */
+    enum action action;
+    unsigned views;     /* 1 << VIEW_MENU | 1 << VIEW_LESSON ... */
+};
+extern const struct tui_key tui_keys[];
+extern const size_t tui_key_count;
+/* One line of help per action. */
+const char *tui_action_help(enum action a);
+/* The action of a key in a view, ACT_NONE when unbound. */
+enum action tui_key_action(int key, enum view v);
+
+enum answer_state { ANS_OPEN = 0, ANS_RIGHT, ANS_REVEALED };
+
+/* A wrapped line of the text pane. */
+enum tline_style { TL_PLAIN = 0, TL_TITLE, TL_HEAD, TL_HINT, TL_GOOD, TL_BAD, TL_CHOICE_SEL };
+struct tline {
+    char *text;         /* UTF-8 with LESSON_EMPH_ON/OFF markers */
+    enum tline_style style;
+};
+
+/* Screen areas, computed from the terminal size and the step. */
+struct rect {
+    int y, x, h, w;
+};
+struct tui_layout {
+    bool too_small;
+    struct rect header, text, scene, controls, readouts, status, footer;
+};
+
+struct app {
+    struct lesson_set *set;
+    struct progress progress;
+    bool unicode, color;
+    int rows, cols;
+    enum view view, help_from;
+    bool quit, dirty;
+    char status[256];       /* one line of news for the status row */
+
+    int menu_sel;
+
+    /* the open lesson */
+    int lesson, step;
+    double values[FIG_MAX_PARAMS];
+    int focus;              /* index into the step's adjust[] */
+    int scroll;             /* first text line shown */
+    enum answer_state ans;
+    int tries;
+    bool hint_shown;
+    char feedback[256];     /* light markup after an answer */
+    bool feedback_good;
+    bool input_active;      /* typing an answer / choosing an option */
+    char input[64];
+    size_t input_len;
+    int choice_sel;
+
+    /* derived by tui_lesson_refresh() */
+    struct tui_layout layout;
+    struct scene scene;
+    bool scene_built;
+    char scene_error[160];
+    struct canvas canvas;
+    struct tline *tlines;
+    size_t ntlines;
+    struct readout_text readouts[LESSON_MAX_READOUTS];
+    size_t nreadouts;
+};
+
+/* Run the player.  start_lesson: index into set to open at once, or -1 for the
+ * menu.  Returns the exit status.  The caller has checked that stdin/stdout
+ * are a terminal and TERM is usable (tui_terminal_problem). */
+int tui_run(struct lesson_set *set, int start_lesson);
+/* True when the locale (set by the caller with setlocale) writes UTF-8. */
+bool tui_locale_is_utf8(void);
+/* NULL when the player can run here, else a short reason ("TERM is 'dumb'"). */
+const char *tui_terminal_problem(void);
+
+/* Layout for a size and the current step (pure). */
+struct tui_layout tui_layout_for(const struct app *a);
+
+/* Views. */
+void tui_menu_draw(const struct app *a);
+void tui_menu_handle(struct app *a, enum action act);
+void tui_lesson_draw(const struct app *a);
+void tui_lesson_handle(struct app *a, enum action act);
+/* A key that is not in the table: the step's own parameter keys, typed
+ * answers.  Returns true when it was used. */
+bool tui_lesson_key(struct app *a, int key);
+void tui_lesson_open(struct app *a, int lesson);
+/* Recompute everything the lesson view draws (scene, canvas, text, readouts). */
+void tui_lesson_refresh(struct app *a);
+void tui_lesson_close(struct app *a);
+void tui_help_draw(const struct app *a);
+
+/* Shared drawing helpers (tui.c). */
+/* Colour pair / attributes of a role or a UI element. */
+int tui_role_attr(const struct app *a, enum scene_role role);
+enum ui_attr { UI_HEADER = 0, UI_FOOTER, UI_KEY, UI_FOCUS, UI_GOOD, UI_BAD, UI_DIM, UI_TITLE,
+               UI_COUNT };
+int tui_ui_attr(const struct app *a, enum ui_attr what);
+/* Put UTF-8 text at (y, x) within w columns, honouring emphasis markers. */
+int tui_put(int y, int x, int w, const char *text, int attr, int emph_attr);
+/* Columns of UTF-8 text (markers and combining marks take none). */
+int tui_text_width(const char *s);
+/* Save progress, reporting a failure on the status line. */
+void tui_save_progress(struct app *a);
+/* Wrap light-markup-rendered text into lines of at most width columns,
+ * appending them to a's text lines with the given style and indent. */
+void tui_wrap(struct app *a, const char *text, int width, enum tline_style style, int indent);
+void tui_footer(const struct app *a, const char *keys);
+
+#endif

@@ -1,0 +1,704 @@
+/* tui_lesson.c - the lesson screen: text pane, scene pane with the step's
+ * parameters, the live readouts, the status line with the answer being typed,
+ * and the footer with the keys. */
+#include "tui.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "curses_compat.h"
+#include "vehicle.h"
+
+static const struct lesson *cur_lesson(const struct app *a)
+{
+    return &a->set->lessons[a->lesson];
+}
+
+static const struct lesson_step *cur_step(const struct app *a)
+{
+    return &cur_lesson(a)->steps[a->step];
+}
+
+/* --- labels and values -------------------------------------------------------- */
+
+/* "psi" -> ψ, "phi_dot" -> φ̇, "a" -> a: a parameter key as a symbol. */
+static void param_label(const char *key, bool unicode, char *buf, size_t size)
+{
+    static const char *const greek[] = {"psi", "theta", "phi", "alpha", "beta", "gamma",
+                                        "delta", "omega", NULL};
+    char base[32], markup[64];
+    snprintf(base, sizeof base, "%s", key);
+    int dots = 0;
+    char *u = strstr(base, "_ddot");
+    if (u) {
+        *u = '\0';
+        dots = 2;
+    } else if ((u = strstr(base, "_dot")) != NULL) {
+        *u = '\0';
+        dots = 1;
+    }
+    bool is_greek = false;
+    for (int i = 0; greek[i]; i++)
+        is_greek |= strcmp(base, greek[i]) == 0;
+    char sym[40];
+    snprintf(sym, sizeof sym, "%s%s", is_greek ? "\\" : "", base);
+    if (dots)
+        snprintf(markup, sizeof markup, "\\%s{%s}", dots == 2 ? "ddot" : "dot", sym);
+    else
+        snprintf(markup, sizeof markup, "%s", sym);
+    lesson_markup(markup, unicode, buf, size);
+}
+
+static void value_text(double v, const char *unit, bool unicode, char *buf, size_t size)
+{
+    const char *u = unit;
+    if (strcmp(unit, "deg") == 0)
+        u = unicode ? "°" : " deg";
+    else if (strcmp(unit, "deg/s") == 0)
+        u = unicode ? "°/s" : " deg/s";
+    else if (strcmp(unit, "deg/s^2") == 0)
+        u = unicode ? "°/s²" : " deg/s^2";
+    if (fabs(v) < 1e-9)
+        v = 0;
+    char num[32];
+    snprintf(num, sizeof num, "%g", v);
+    if (unicode && num[0] == '-')
+        snprintf(buf, size, "−%s%s", num + 1, u);
+    else
+        snprintf(buf, size, "%s%s", num, u);
+}
+
+/* --- refresh: everything draw needs --------------------------------------------- */
+
+static void free_text(struct app *a)
+{
+    for (size_t i = 0; i < a->ntlines; i++)
+        free(a->tlines[i].text);
+    free(a->tlines);
+    a->tlines = NULL;
+    a->ntlines = 0;
+}
+
+static void add_blank(struct app *a)
+{
+    struct tline *t = realloc(a->tlines, (a->ntlines + 1) * sizeof *t);
+    char *s = strdup("");
+    if (!t || !s) {
+        if (t)
+            a->tlines = t;
+        free(s);
+        return;
+    }
+    a->tlines = t;
+    a->tlines[a->ntlines++] = (struct tline){s, TL_PLAIN};
+}
+
+static void add_markup(struct app *a, const char *markup, int width, enum tline_style st,
+                       int indent)
+{
+    size_t n = lesson_markup(markup, a->unicode, NULL, 0) + 1;
+    char *buf = malloc(n);
+    if (!buf)
+        return;
+    lesson_markup(markup, a->unicode, buf, n);
+    tui_wrap(a, buf, width, st, indent);
+    free(buf);
+}
+
+static void build_text(struct app *a)
+{
+    free_text(a);
+    const struct lesson_step *st = cur_step(a);
+    const struct lesson_question *q = &st->question;
+    int w = a->layout.text.w;
+    add_markup(a, st->title, w, TL_TITLE, 0);
+    add_blank(a);
+    add_markup(a, st->text, w, TL_PLAIN, 0);
+    if (q->kind != LESSON_Q_NONE) {
+        add_blank(a);
+        tui_wrap(a, "Question", w, TL_HEAD, 0);
+        add_markup(a, q->prompt, w, TL_PLAIN, 0);
+        if (q->kind == LESSON_Q_CHOICE) {
+            for (size_t i = 0; i < q->nchoices; i++) {
+                char opt[512];
+                bool sel = a->input_active && (int)i == a->choice_sel;
+                bool right = a->ans != ANS_OPEN && (int)i == q->correct;
+                snprintf(opt, sizeof opt, "%s%zu) %s", sel ? (a->unicode ? "▸" : ">") : " ",
+                         i + 1, q->choices[i]);
+                add_markup(a, opt, w, sel ? TL_CHOICE_SEL : right ? TL_GOOD : TL_PLAIN, 4);
+            }
+        }
+        if (a->hint_shown && q->hint) {
+            char h[1024];
+            snprintf(h, sizeof h, "Hint: %s", q->hint);
+            add_markup(a, h, w, TL_HINT, 0);
+        }
+        if (a->feedback[0]) {
+            add_blank(a);
+            add_markup(a, a->feedback, w, a->feedback_good ? TL_GOOD : TL_BAD, 0);
+        }
+        if (a->ans == ANS_OPEN && !a->input_active)
+            tui_wrap(a,
+                     q->kind == LESSON_Q_NUMBER ? "Press Enter to type your answer."
+                                                : "Press Enter to choose an option.",
+                     w, TL_HINT, 0);
+        if (a->ans != ANS_OPEN) {
+            add_blank(a);
+            tui_wrap(a, "Why", w, TL_HEAD, 0);
+            add_markup(a, q->explain, w, TL_PLAIN, 0);
+        }
+    }
+    if (a->step + 1 == (int)cur_lesson(a)->nsteps) {
+        add_blank(a);
+        tui_wrap(a, "This is the last step of the lesson: q goes back to the menu.", w, TL_HINT,
+                 0);
+    }
+}
+
+void tui_lesson_refresh(struct app *a)
+{
+    if (a->lesson < 0)
+        return;
+    const struct lesson_step *st = cur_step(a);
+    a->nreadouts = st->nreadouts;
+    for (size_t i = 0; i < st->nreadouts; i++)
+        readout_format(&st->readouts[i], st->scene, a->values, a->unicode, &a->readouts[i]);
+    enum view v = a->view;
+    a->view = VIEW_LESSON; /* the layout of the lesson, also under the help screen */
+    a->layout = tui_layout_for(a);
+    a->view = v;
+
+    if (a->scene_built)
+        scene_free(&a->scene);
+    scene_init(&a->scene, 100, 100);
+    a->scene_built = true;
+    a->scene_error[0] = '\0';
+    struct vehicle veh;
+    vehicle_default(&veh);
+    enum rb_status s = st->scene->build(&veh, a->values, &a->scene);
+    if (s != RB_OK)
+        snprintf(a->scene_error, sizeof a->scene_error, "The scene cannot be drawn here: %s.",
+                 rb_strerror(s));
+    int ch = a->layout.scene.h - 1, cw = a->layout.scene.w;
+    if (ch < 1 || cw < 1 || a->layout.too_small) {
+        canvas_resize(&a->canvas, 0, 0);
+    } else {
+        a->canvas.unicode = a->unicode;
+        a->canvas.fit_content = true;
+        if (canvas_resize(&a->canvas, cw, ch) != 0)
+            snprintf(a->scene_error, sizeof a->scene_error, "Out of memory for the drawing.");
+        else if (s == RB_OK)
+            canvas_render(&a->canvas, &a->scene);
+    }
+    build_text(a);
+    int max_scroll = (int)a->ntlines - a->layout.text.h;
+    if (a->scroll > max_scroll)
+        a->scroll = max_scroll;
+    if (a->scroll < 0)
+        a->scroll = 0;
+    a->dirty = true;
+}
+
+/* --- steps ------------------------------------------------------------------------ */
+
+static struct progress_entry *entry(struct app *a)
+{
+    return progress_get(&a->progress, cur_lesson(a)->name);
+}
+
+static void enter_step(struct app *a, int s)
+{
+    const struct lesson *l = cur_lesson(a);
+    if (s < 0 || s >= (int)l->nsteps)
+        return;
+    a->step = s;
+    memcpy(a->values, l->steps[s].values, sizeof a->values);
+    a->focus = 0;
+    a->scroll = 0;
+    a->tries = 0;
+    a->hint_shown = false;
+    a->input_active = false;
+    a->input_len = 0;
+    a->input[0] = '\0';
+    a->feedback[0] = '\0';
+    a->ans = ANS_OPEN;
+    struct progress_entry *e = entry(a);
+    uint64_t bit = (uint64_t)1 << s;
+    if (e && (e->answered & bit)) {
+        a->ans = (e->right & bit) ? ANS_RIGHT : ANS_REVEALED;
+        snprintf(a->feedback, sizeof a->feedback, "%s",
+                 a->ans == ANS_RIGHT ? "You answered this one right before."
+                                     : "You saw the answer to this one before.");
+        a->feedback_good = a->ans == ANS_RIGHT;
+    }
+    if (e && !(e->seen & bit)) {
+        e->seen |= bit;
+        tui_save_progress(a);
+    }
+    tui_lesson_refresh(a);
+}
+
+void tui_lesson_open(struct app *a, int lesson)
+{
+    if (lesson < 0 || lesson >= (int)a->set->n)
+        return;
+    a->view = VIEW_LESSON;
+    a->lesson = lesson;
+    a->menu_sel = lesson;
+    enter_step(a, 0);
+}
+
+void tui_lesson_close(struct app *a)
+{
+    if (a->scene_built)
+        scene_free(&a->scene);
+    a->scene_built = false;
+    canvas_free(&a->canvas);
+    free_text(a);
+    a->lesson = -1;
+}
+
+/* --- answers ------------------------------------------------------------------------ */
+
+static void record_answer(struct app *a, bool right)
+{
+    struct progress_entry *e = entry(a);
+    uint64_t bit = (uint64_t)1 << a->step;
+    if (e) {
+        e->answered |= bit;
+        if (right)
+            e->right |= bit;
+        tui_save_progress(a);
+    }
+}
+
+static void answer_text(const struct lesson_question *q, bool unicode, char *buf, size_t n)
+{
+    value_text(q->answer, q->unit, unicode, buf, n);
+}
+
+static void submit(struct app *a)
+{
+    const struct lesson_question *q = &cur_step(a)->question;
+    char ans[64];
+    if (q->kind == LESSON_Q_NUMBER) {
+        double v;
+        enum lesson_verdict vd = lesson_check_number(q, a->input, &v);
+        answer_text(q, a->unicode, ans, sizeof ans);
+        if (vd == LESSON_UNREADABLE || vd == LESSON_BAD_UNIT) {
+            snprintf(a->feedback, sizeof a->feedback,
+                     vd == LESSON_UNREADABLE
+                         ? "'%s' is not a number I can read: type digits, e.g. 0.5 or -12."
+                         : "'%s' has a unit that does not fit this question (%s).",
+                     a->input, q->unit[0] ? q->unit : "no unit");
+            a->feedback_good = false;
+            tui_lesson_refresh(a);
+            return;
+        }
+        a->input_active = false;
+        if (vd == LESSON_RIGHT) {
+            a->ans = ANS_RIGHT;
+            snprintf(a->feedback, sizeof a->feedback, "*Right:* %s.", ans);
+            a->feedback_good = true;
+            record_answer(a, true);
+        } else if (++a->tries >= 3) {
+            a->ans = ANS_REVEALED;
+            snprintf(a->feedback, sizeof a->feedback, "*Not quite* (you gave %s). The answer is %s.",
+                     a->input, ans);
+            a->feedback_good = false;
+            record_answer(a, false);
+        } else {
+            snprintf(a->feedback, sizeof a->feedback,
+                     "*Not quite:* %s is not it. Press h for a hint, Enter to try again.",
+                     a->input);
+            a->feedback_good = false;
+        }
+    } else {
+        a->input_active = false;
+        if (a->choice_sel == q->correct) {
+            a->ans = ANS_RIGHT;
+            snprintf(a->feedback, sizeof a->feedback, "*Right:* option %d.", q->correct + 1);
+            a->feedback_good = true;
+            record_answer(a, true);
+        } else if (++a->tries >= 2) {
+            a->ans = ANS_REVEALED;
+            snprintf(a->feedback, sizeof a->feedback,
+                     "*Not quite.* The answer is option %d.", q->correct + 1);
+            a->feedback_good = false;
+            record_answer(a, false);
+        } else {
+            snprintf(a->feedback, sizeof a->feedback,
+                     "*Not quite:* option %d is not it. Press h for a hint, Enter to try again.",
+                     a->choice_sel + 1);
+            a->feedback_good = false;
+        }
+    }
+    /* show the feedback and the explanation without scrolling by hand */
+    tui_lesson_refresh(a);
+    int bottom = (int)a->ntlines - a->layout.text.h;
+    if (bottom > a->scroll)
+        a->scroll = bottom;
+    tui_lesson_refresh(a);
+}
+
+static void change(struct app *a, int which, int dir)
+{
+    const struct lesson_step *st = cur_step(a);
+    if (which < 0 || which >= (int)st->nadjust)
+        return;
+    const struct lesson_adjust *ad = &st->adjust[which];
+    double v = a->values[ad->param] + dir * ad->step;
+    v = ad->min + round((v - ad->min) / ad->step) * ad->step; /* no drift after many presses */
+    if (v < ad->min)
+        v = ad->min;
+    if (v > ad->max)
+        v = ad->max;
+    a->focus = which;
+    if (v == a->values[ad->param]) {
+        snprintf(a->status, sizeof a->status, "%s is at the end of its range.",
+                 st->scene->params[ad->param].key);
+        a->dirty = true;
+        return;
+    }
+    a->status[0] = '\0';
+    a->values[ad->param] = v;
+    tui_lesson_refresh(a);
+}
+
+bool tui_lesson_key(struct app *a, int key)
+{
+    const struct lesson_step *st = cur_step(a);
+    const struct lesson_question *q = &st->question;
+    if (a->input_active) {
+        if (key == KEY_RESIZE)
+            return false;
+        if (key == 27) {
+            a->input_active = false;
+            a->feedback[0] = '\0';
+            tui_lesson_refresh(a);
+            return true;
+        }
+        if (key == '\n' || key == '\r' || key == KEY_ENTER) {
+            if (q->kind == LESSON_Q_NUMBER && a->input_len == 0)
+                return true;
+            submit(a);
+            return true;
+        }
+        if (q->kind == LESSON_Q_CHOICE) {
+            int n = (int)q->nchoices;
+            if (key == KEY_UP || key == 'k')
+                a->choice_sel = (a->choice_sel + n - 1) % n;
+            else if (key == KEY_DOWN || key == 'j')
+                a->choice_sel = (a->choice_sel + 1) % n;
+            else if (key >= '1' && key < '1' + n)
+                a->choice_sel = key - '1';
+            else
+                return true;
+            tui_lesson_refresh(a);
+            return true;
+        }
+        if (key == KEY_BACKSPACE || key == 127 || key == 8) {
+            while (a->input_len > 0 &&
+                   ((unsigned char)a->input[a->input_len - 1] & 0xC0) == 0x80)
+                a->input_len--;
+            if (a->input_len > 0)
+                a->input_len--;
+            a->input[a->input_len] = '\0';
+        } else if (key >= 32 && key < 256 && a->input_len + 1 < sizeof a->input) {
+            a->input[a->input_len++] = (char)key;
+            a->input[a->input_len] = '\0';
+        } else {
+            return true;
+        }
+        a->dirty = true;
+        return true;
+    }
+    for (size_t i = 0; i < st->nadjust; i++) {
+        if (st->adjust[i].key_dec && key == st->adjust[i].key_dec) {
+            change(a, (int)i, -1);
+            return true;
+        }
+        if (st->adjust[i].key_inc && key == st->adjust[i].key_inc) {
+            change(a, (int)i, +1);
+            return true;
+        }
+    }
+    return false;
+}
+
+void tui_lesson_handle(struct app *a, enum action act)
+{
+    const struct lesson *l = cur_lesson(a);
+    const struct lesson_step *st = cur_step(a);
+    const struct lesson_question *q = &st->question;
+    int page = a->layout.text.h > 3 ? a->layout.text.h - 2 : 1;
+    int max_scroll = (int)a->ntlines - a->layout.text.h;
+    if (max_scroll < 0)
+        max_scroll = 0;
+    switch (act) {
+    case ACT_UP: a->scroll = a->scroll > 0 ? a->scroll - 1 : 0; break;
+    case ACT_DOWN: a->scroll = a->scroll < max_scroll ? a->scroll + 1 : max_scroll; break;
+    case ACT_PGUP: a->scroll = a->scroll > page ? a->scroll - page : 0; break;
+    case ACT_PGDN: a->scroll = a->scroll + page < max_scroll ? a->scroll + page : max_scroll; break;
+    case ACT_DEC:
+    case ACT_INC:
+        if (!st->nadjust) {
+            snprintf(a->status, sizeof a->status, "Nothing to change in this step.");
+            break;
+        }
+        change(a, a->focus, act == ACT_INC ? 1 : -1);
+        return;
+    case ACT_FOCUS_NEXT:
+    case ACT_FOCUS_PREV:
+        if (st->nadjust)
+            a->focus = (a->focus + (act == ACT_FOCUS_NEXT ? 1 : (int)st->nadjust - 1)) %
+                       (int)st->nadjust;
+        break;
+    case ACT_NEXT:
+        if (a->step + 1 < (int)l->nsteps) {
+            a->status[0] = '\0';
+            enter_step(a, a->step + 1);
+        } else {
+            snprintf(a->status, sizeof a->status, "That was the last step: q goes back to the menu.");
+        }
+        break;
+    case ACT_PREV:
+        if (a->step > 0) {
+            a->status[0] = '\0';
+            enter_step(a, a->step - 1);
+        } else {
+            snprintf(a->status, sizeof a->status, "This is the first step.");
+        }
+        break;
+    case ACT_HINT:
+        if (q->kind == LESSON_Q_NONE)
+            snprintf(a->status, sizeof a->status, "This step asks no question.");
+        else if (!q->hint)
+            snprintf(a->status, sizeof a->status, "This question has no hint.");
+        else {
+            a->hint_shown = true;
+            tui_lesson_refresh(a);
+        }
+        break;
+    case ACT_ENTER:
+        if (q->kind == LESSON_Q_NONE) {
+            snprintf(a->status, sizeof a->status, "This step asks no question: n goes on.");
+        } else if (a->ans != ANS_OPEN) {
+            snprintf(a->status, sizeof a->status, "Already answered: n goes on.");
+        } else {
+            a->input_active = true;
+            a->input_len = 0;
+            a->input[0] = '\0';
+            a->choice_sel = 0;
+            a->status[0] = '\0';
+            tui_lesson_refresh(a);
+            int bottom = (int)a->ntlines - a->layout.text.h;
+            if (bottom > a->scroll)
+                a->scroll = bottom;
+        }
+        break;
+    case ACT_RESET:
+        memcpy(a->values, st->values, sizeof a->values);
+        tui_lesson_refresh(a);
+        break;
+    case ACT_BACK:
+        a->view = VIEW_MENU;
+        a->menu_sel = a->lesson;
+        tui_lesson_close(a);
+        break;
+    default: return;
+    }
+    a->dirty = true;
+}
+
+/* --- draw ---------------------------------------------------------------------------- */
+
+static void draw_header(const struct app *a)
+{
+    const struct lesson *l = cur_lesson(a);
+    move(0, 0);
+    attrset(tui_ui_attr(a, UI_HEADER));
+    for (int i = 0; i < a->cols; i++)
+        addch(' ');
+    char title[256], line[320], right[64];
+    lesson_markup(l->title, a->unicode, title, sizeof title);
+    snprintf(line, sizeof line, "Lesson %d: %s", l->number, title);
+    snprintf(right, sizeof right, "step %d of %zu", a->step + 1, l->nsteps);
+    int rw = (int)strlen(right);
+    tui_put(0, 1, a->cols - rw - 3, line, tui_ui_attr(a, UI_HEADER), tui_ui_attr(a, UI_HEADER));
+    tui_put(0, a->cols - rw - 1, rw, right, tui_ui_attr(a, UI_HEADER), 0);
+}
+
+static int style_attr(const struct app *a, enum tline_style s)
+{
+    switch (s) {
+    case TL_TITLE: return tui_ui_attr(a, UI_TITLE);
+    case TL_HEAD: return A_BOLD | A_UNDERLINE;
+    case TL_HINT: return tui_ui_attr(a, UI_DIM);
+    case TL_GOOD: return tui_ui_attr(a, UI_GOOD);
+    case TL_BAD: return tui_ui_attr(a, UI_BAD);
+    case TL_CHOICE_SEL: return tui_ui_attr(a, UI_FOCUS);
+    default: return A_NORMAL;
+    }
+}
+
+static void draw_text(const struct app *a)
+{
+    const struct rect *r = &a->layout.text;
+    for (int i = 0; i < r->h && a->scroll + i < (int)a->ntlines; i++) {
+        const struct tline *t = &a->tlines[a->scroll + i];
+        int at = style_attr(a, t->style);
+        tui_put(r->y + i, r->x, r->w, t->text, at, at | A_BOLD);
+    }
+    /* the divider between text and scene, with a mark where there is more */
+    attrset(tui_ui_attr(a, UI_DIM));
+    for (int y = r->y; y < r->y + r->h; y++)
+        mvaddstr(y, r->x + r->w + 1, a->unicode ? "│" : "|");
+    attrset(A_NORMAL);
+    if (a->scroll > 0)
+        tui_put(r->y, r->x + r->w + 1, 1, a->unicode ? "▲" : "^", tui_ui_attr(a, UI_GOOD), 0);
+    if (a->scroll + r->h < (int)a->ntlines)
+        tui_put(r->y + r->h - 1, r->x + r->w + 1, 1, a->unicode ? "▼" : "v",
+                tui_ui_attr(a, UI_GOOD), 0);
+}
+
+static void draw_canvas(const struct app *a)
+{
+    const struct rect *r = &a->layout.scene;
+    const struct lesson_step *st = cur_step(a);
+    char title[256];
+    snprintf(title, sizeof title, "%s%s%s", st->scene->book_figure ? st->scene->book_figure : "",
+             st->scene->book_figure ? ": " : "", st->scene->title);
+    tui_put(r->y, r->x, r->w, title, tui_ui_attr(a, UI_DIM), 0);
+    if (a->scene_error[0]) {
+        tui_put(r->y + 2, r->x, r->w, a->scene_error, tui_ui_attr(a, UI_BAD), 0);
+        return;
+    }
+    const struct canvas *c = &a->canvas;
+    char run[4096];
+    for (int y = 0; y < c->rows; y++) {
+        int x = 0;
+        while (x < c->cols) {
+            int attr = tui_role_attr(a, canvas_role(c, x, y)) |
+                       (canvas_is_bold(c, x, y) ? A_BOLD : 0);
+            int x0 = x;
+            size_t n = 0;
+            /* one run of cells with the same attributes: one call to curses */
+            while (x < c->cols) {
+                int at = tui_role_attr(a, canvas_role(c, x, y)) |
+                         (canvas_is_bold(c, x, y) ? A_BOLD : 0);
+                char g[16];
+                canvas_glyph(c, x, y, g);
+                bool blank = g[0] == ' ' && !g[1];
+                if (at != attr && !blank)
+                    break;
+                size_t gl = strlen(g);
+                if (n + gl + 1 > sizeof run)
+                    break;
+                memcpy(run + n, g, gl);
+                n += gl;
+                x++;
+            }
+            run[n] = '\0';
+            attrset(attr);
+            mvaddstr(r->y + 1 + y, r->x + x0, run);
+        }
+    }
+    attrset(A_NORMAL);
+}
+
+static void draw_controls(const struct app *a)
+{
+    const struct rect *r = &a->layout.controls;
+    const struct lesson_step *st = cur_step(a);
+    for (size_t i = 0; i < st->nadjust && (int)i < r->h; i++) {
+        const struct lesson_adjust *ad = &st->adjust[i];
+        const struct fig_param_spec *sp = &st->scene->params[ad->param];
+        char name[32], val[48], lo[48], hi[48], line[256], keys[32] = "";
+        param_label(sp->key, a->unicode, name, sizeof name);
+        value_text(a->values[ad->param], sp->unit, a->unicode, val, sizeof val);
+        value_text(ad->min, "", a->unicode, lo, sizeof lo);
+        value_text(ad->max, sp->unit, a->unicode, hi, sizeof hi);
+        if (ad->key_dec)
+            snprintf(keys, sizeof keys, "  keys %c %c", ad->key_dec, ad->key_inc);
+        bool focus = (int)i == a->focus;
+        int npad = 1 - tui_text_width(name), vpad = 7 - tui_text_width(val);
+        snprintf(line, sizeof line, "%s %s%*s = %*s%s   (%s to %s)%s",
+                 focus ? (a->unicode ? "▸" : ">") : " ", name, npad > 0 ? npad : 0, "",
+                 vpad > 0 ? vpad : 0, "", val, lo, hi, keys);
+        tui_put(r->y + (int)i, r->x, r->w, line, focus ? tui_ui_attr(a, UI_FOCUS) : (int)A_NORMAL, 0);
+    }
+}
+
+static void draw_readouts(const struct app *a)
+{
+    const struct rect *r = &a->layout.readouts;
+    if (!a->nreadouts || r->h <= 0)
+        return;
+    attrset(tui_ui_attr(a, UI_DIM));
+    move(r->y - 1, 0);
+    for (int i = 0; i < a->cols - 1; i++)
+        addstr(a->unicode ? "─" : "-");
+    attrset(A_NORMAL);
+    tui_put(r->y - 1, 2, 20, " live numbers ", tui_ui_attr(a, UI_DIM), 0);
+    int x = 0, y = 0, band_h = 0;
+    for (size_t i = 0; i < a->nreadouts; i++) {
+        const struct readout_text *t = &a->readouts[i];
+        if (x > 0 && x + t->width > r->w) {
+            y += band_h + 1;
+            x = 0;
+            band_h = 0;
+        }
+        for (int k = 0; k < t->nlines && y + k < r->h; k++)
+            tui_put(r->y + y + k, r->x + x, r->w - x, t->lines[k],
+                    k == 0 ? tui_ui_attr(a, UI_TITLE) : (int)A_NORMAL, 0);
+        x += t->width + 4;
+        if (t->nlines > band_h)
+            band_h = t->nlines;
+    }
+}
+
+static void draw_status(const struct app *a)
+{
+    const struct rect *r = &a->layout.status;
+    const struct lesson_question *q = &cur_step(a)->question;
+    if (a->input_active && q->kind == LESSON_Q_NUMBER) {
+        char line[256];
+        snprintf(line, sizeof line, "Your answer%s%s%s: %s", q->unit[0] ? " (in " : "",
+                 q->unit, q->unit[0] ? ")" : "", a->input);
+        int w = tui_put(r->y, 1, r->w - 2, line, A_BOLD, A_BOLD);
+        tui_put(r->y, 1 + w, 1, "_", A_BLINK | A_BOLD, 0);
+        tui_put(r->y, 1 + w + 3, r->w - w - 5, "Enter checks, Esc cancels",
+                tui_ui_attr(a, UI_DIM), 0);
+    } else if (a->input_active) {
+        tui_put(r->y, 1, r->w - 2, "Choose with Up/Down or 1-9, then Enter; Esc cancels.", A_BOLD,
+                0);
+    } else if (a->status[0]) {
+        tui_put(r->y, 1, r->w - 2, a->status, tui_ui_attr(a, UI_BAD), 0);
+    } else if (a->scroll + a->layout.text.h < (int)a->ntlines) {
+        tui_put(r->y, 1, r->w - 2,
+                a->unicode ? "More text below: ↓ or j scrolls, PgDn a page."
+                           : "More text below: Down or j scrolls, PgDn a page.",
+                tui_ui_attr(a, UI_DIM), 0);
+    }
+}
+
+void tui_lesson_draw(const struct app *a)
+{
+    draw_header(a);
+    draw_text(a);
+    draw_canvas(a);
+    draw_controls(a);
+    draw_readouts(a);
+    draw_status(a);
+    const struct lesson_step *st = cur_step(a);
+    bool q = st->question.kind != LESSON_Q_NONE;
+    char keys[256];
+    snprintf(keys, sizeof keys, "n next  p back  %s%s%s%s?%shelp  q menu",
+             st->nadjust ? (a->unicode ? "←→ change  " : "-/+ change  ") : "",
+             st->nadjust > 1 ? "Tab which  " : "", q ? "Enter answer  " : "",
+             q && st->question.hint ? "h hint  " : "", " ");
+    tui_footer(a, keys);
+}

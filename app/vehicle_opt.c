@@ -1,0 +1,17 @@
+#include "vehicle_opt.h"
+
+#include "cli.h"
+#include "params.h"
+
+int vehicle_opt_load(const char *path, struct vehicle *out)
+{
+    char err[640];
+
+    if (!path) {
+        vehicle_default(out);
+        return 0;
+    }
+    if (params_load(path, out, err, sizeof err) != RB_OK)
+        return cli_error("%s", err);
+    return 0;
+}

@@ -1,0 +1,15 @@
+/* vehicle_opt.h - the `--vehicle FILE` option every command shares.
+ *
+ * vehicle_opt_load(NULL, out) gives the built-in car (vehicle_default); with a
+ * path it loads that parameter file (model/params.h).  On failure it prints the
+ * one line "rollab: FILE:LINE: reason" on stderr and returns EXIT_USAGE (2);
+ * on success it returns 0.
+ */
+#ifndef ROLLAB_VEHICLE_OPT_H
+#define ROLLAB_VEHICLE_OPT_H
+
+#include "vehicle.h"
+
+int vehicle_opt_load(const char *path_or_null, struct vehicle *out);
+
+#endif

@@ -1,0 +1,496 @@
+/* fig_axle.c - the front views of §9.5.1: Figs 9.4 (roll about M_i, T_i, B_i),
+ * 9.5 (roll about M_i for three layouts), 9.6 (the three rolls of 9.4
+ * superimposed) and 9.7 (roll with and without suspension jacking, and the
+ * equivalent centre Q_z).  Every point comes from the exact pose of
+ * model/axle.h (axle_pose) or its first-order quantities (axle_first_order).
+ *
+ * Front view seen from ahead of the car: page x = body/road y (left of the car
+ * is right on the page), page y = z, so a positive roll turns the body
+ * counter-clockwise on the page.
+ */
+#include "fig_axle.h"
+
+#include <math.h>
+#include <stdio.h>
+
+#include "axle.h"
+#include "fig_common.h"
+#include "registry.h"
+
+#define DEG (M_PI / 180.0)
+
+const char *const fig_axle_names[] = {"front", "rear", NULL};
+const char *const fig_layout_names[] = {"vehicle", "swing-arm", "double-wishbone", "macpherson",
+                                        NULL};
+static const char *const about_names[] = {"M", "T", "B", NULL};
+
+struct vec2 fig_fv(const struct fig_fv *v, struct point2 p)
+{
+    return (struct vec2){v->origin.x + v->scale * p.y, v->origin.y + v->scale * p.z};
+}
+
+void fig_axle_select(const struct vehicle *veh, double axle_choice, double layout_choice,
+                     struct axle_params *out)
+{
+    const struct axle_params *base = axle_choice > 0.5 ? &veh->rear : &veh->front;
+    int layout = (int)lround(layout_choice);
+    if (layout <= 0)
+        *out = *base;
+    else
+        vehicle_default_axle(base, (enum susp_layout)(layout - 1), out);
+}
+
+static void joint(struct scene *sc, const struct fig_fv *v, struct point2 p, enum scene_role role)
+{
+    struct scene_item *it = scene_point(sc, role, fig_fv(v, p), NULL, SCENE_ANCHOR_C);
+    if (it)
+        it->filled = false;
+}
+
+static void link(struct scene *sc, const struct fig_fv *v, enum scene_style st,
+                 enum scene_role role, struct point2 a, struct point2 b)
+{
+    scene_line(sc, st, role, fig_fv(v, a), fig_fv(v, b));
+}
+
+/* The tyre as a rectangle in the wheel plane: from the contact to the top. */
+static void tyre(struct scene *sc, const struct fig_fv *v, const struct axle_wheel_pose *w,
+                 double width, bool reference)
+{
+    double uy = w->tyre_top.y - w->contact.y, uz = w->tyre_top.z - w->contact.z;
+    double n = hypot(uy, uz);
+    if (!(n > 0))
+        return;
+    double py = -uz / n * width / 2, pz = uy / n * width / 2; /* across the wheel plane */
+    struct point2 c[4] = {{w->contact.y - py, w->contact.z - pz},
+                          {w->contact.y + py, w->contact.z + pz},
+                          {w->tyre_top.y + py, w->tyre_top.z + pz},
+                          {w->tyre_top.y - py, w->tyre_top.z - pz}};
+    struct vec2 pts[4];
+    for (int i = 0; i < 4; i++)
+        pts[i] = fig_fv(v, c[i]);
+    if (reference)
+        scene_polygon(sc, SCENE_HIDDEN, ROLE_REFERENCE, pts, 4, false);
+    else
+        scene_polygon(sc, SCENE_THICK, ROLE_WHEEL, pts, 4, true);
+    /* the wheel plane, a centre line */
+    scene_line(sc, SCENE_CENTRE, reference ? ROLE_REFERENCE : ROLE_AXIS,
+               fig_fv(v, (struct point2){w->contact.y - 0.03 * uy / n,
+                                         w->contact.z - 0.03 * uz / n}),
+               fig_fv(v, (struct point2){w->tyre_top.y + 0.03 * uy / n,
+                                         w->tyre_top.z + 0.03 * uz / n}));
+}
+
+void fig_draw_axle(struct scene *sc, const struct fig_fv *v, const struct axle_params *a,
+                   const struct axle_pose *p, bool reference)
+{
+    enum scene_style st = reference ? SCENE_HIDDEN : SCENE_THICK;
+    enum scene_role body = reference ? ROLE_REFERENCE : ROLE_BODY;
+    enum scene_role lk = reference ? ROLE_REFERENCE : ROLE_LINK;
+    struct vec2 outline[AXLE_BODY_OUTLINE_N];
+    for (int i = 0; i < AXLE_BODY_OUTLINE_N; i++)
+        outline[i] = fig_fv(v, p->body_outline[i]);
+    scene_polygon(sc, reference ? SCENE_HIDDEN : SCENE_THICK, body, outline, AXLE_BODY_OUTLINE_N,
+                  false);
+    for (int j = 0; j < 2; j++) {
+        const struct axle_wheel_pose *w = &p->wheel[j];
+        tyre(sc, v, w, 0.16, reference);
+        switch (a->layout) {
+        case SUSP_SWING_ARM:
+            link(sc, v, st, lk, w->pivot, w->centre);
+            if (!reference)
+                joint(sc, v, w->pivot, ROLE_LINK);
+            break;
+        case SUSP_DOUBLE_WISHBONE:
+            link(sc, v, st, lk, w->lower_inner, w->lower_outer);
+            link(sc, v, st, lk, w->upper_inner, w->upper_outer);
+            link(sc, v, st, lk, w->lower_outer, w->upper_outer);
+            link(sc, v, reference ? SCENE_HIDDEN : SCENE_THIN, lk, w->lower_outer, w->centre);
+            if (!reference) {
+                joint(sc, v, w->lower_inner, ROLE_LINK);
+                joint(sc, v, w->lower_outer, ROLE_LINK);
+                joint(sc, v, w->upper_inner, ROLE_LINK);
+                joint(sc, v, w->upper_outer, ROLE_LINK);
+            }
+            break;
+        case SUSP_MACPHERSON:
+            link(sc, v, st, lk, w->lower_inner, w->lower_outer);
+            link(sc, v, st, lk, w->strut_top, w->strut_lower);
+            link(sc, v, st, lk, w->strut_lower, w->lower_outer);
+            link(sc, v, reference ? SCENE_HIDDEN : SCENE_THIN, lk, w->strut_lower, w->centre);
+            if (!reference) {
+                joint(sc, v, w->lower_inner, ROLE_LINK);
+                joint(sc, v, w->lower_outer, ROLE_LINK);
+                joint(sc, v, w->strut_top, ROLE_LINK);
+            }
+            break;
+        default:
+            break;
+        }
+    }
+}
+
+void fig_road(struct scene *sc, const struct fig_fv *v, double y0, double y1)
+{
+    scene_road(sc, fig_fv(v, (struct point2){y0, 0}), fig_fv(v, (struct point2){y1, 0}), 2.6);
+}
+
+void fig_contacts(struct scene *sc, const struct fig_fv *v, const struct axle_pose *p,
+                  enum scene_role role)
+{
+    for (int j = 0; j < 2; j++)
+        scene_point(sc, role, fig_fv(v, p->wheel[j].contact), NULL, SCENE_ANCHOR_C);
+}
+
+/* The highest point drawn of a pose, m: where a panel's tag goes above. */
+double fig_pose_top(const struct axle_params *a, const struct axle_pose *p)
+{
+    double top = 0;
+    for (int i = 0; i < AXLE_BODY_OUTLINE_N; i++)
+        top = fmax(top, p->body_outline[i].z);
+    for (int j = 0; j < 2; j++) {
+        top = fmax(top, p->wheel[j].tyre_top.z);
+        if (a->layout == SUSP_MACPHERSON)
+            top = fmax(top, p->wheel[j].strut_top.z);
+        if (a->layout == SUSP_DOUBLE_WISHBONE)
+            top = fmax(top, p->wheel[j].upper_inner.z);
+    }
+    return top;
+}
+
+/* "0.742 m" */
+static void metres(char *buf, size_t n, const char *sym, double m)
+{
+    if (sym)
+        snprintf(buf, n, "%s = %.3f m", sym, m);
+    else
+        snprintf(buf, n, "%.3f m", m);
+}
+
+/* --- Fig. 9.4 and 9.6 ---------------------------------------------------- */
+
+static const struct fig_param_spec p_about3[] = {
+    {"phi", FIGP_NUMBER, 8, -15, 15, 1, "deg", NULL, "roll angle φ (positive left side up)"},
+    {"axle", FIGP_CHOICE, 0, 0, 1, 1, "", fig_axle_names, "which axle of the vehicle"},
+    {"suspension", FIGP_CHOICE, 2, 0, 3, 1, "", fig_layout_names,
+     "layout: the vehicle's own, or a default axle of that layout"},
+};
+
+static const char *const about_labels[3] = {"<i>M</i><sub><i>i</i></sub>", "<i>T</i><sub><i>i</i></sub>",
+                                            "<i>B</i><sub><i>i</i></sub>"};
+
+/* One panel of Fig. 9.4: reference pose dashed, rolled pose thick, the point
+ * rolled about, the contacts, the vertical through the point and the distances
+ * from it to the two contacts. */
+static enum rb_status panel_about(struct scene *sc, const struct axle_params *a, double phi,
+                                  enum axle_about about, struct vec2 origin, double scale,
+                                  const char *tag)
+{
+    struct fig_fv v = {origin, scale};
+    struct axle_pose_in in0 = {.phi = 0, .about = about}, in = {.phi = phi, .about = about};
+    struct axle_pose p0, p;
+    enum rb_status st = axle_pose(a, &in0, &p0);
+    if (!st)
+        st = axle_pose(a, &in, &p);
+    if (st)
+        return st;
+    double half = a->t / 2 + 0.35;
+    fig_road(sc, &v, -half, half);
+    fig_draw_axle(sc, &v, a, &p0, true);
+    fig_draw_axle(sc, &v, a, &p, false);
+    /* the vertical through the point rolled about */
+    struct point2 R = p.about;
+    double ztop = fmax(R.z, 0.55) + 0.12, zbot = fmin(R.z, 0) - 0.05;
+    scene_line(sc, SCENE_CENTRE, ROLE_AXIS, fig_fv(&v, (struct point2){R.y, zbot}),
+               fig_fv(&v, (struct point2){R.y, ztop}));
+    /* M_i sits near the body's lower edge: its label goes below right, clear of it */
+    static const enum scene_anchor label_at[3] = {SCENE_ANCHOR_SE, SCENE_ANCHOR_NE,
+                                                  SCENE_ANCHOR_E};
+    scene_point(sc, ROLE_POINT, fig_fv(&v, R), about_labels[about], label_at[about]);
+    fig_contacts(sc, &v, &p, ROLE_POINT);
+    /* distances from the vertical to each contact, and the track, below the road */
+    char t1[48], t2[48], tt[64];
+    struct point2 foot = {R.y, 0};
+    metres(t1, sizeof t1, NULL, R.y - p.wheel[1].contact.y);
+    metres(t2, sizeof t2, NULL, p.wheel[0].contact.y - R.y);
+    metres(tt, sizeof tt, "<i>t</i><sub><i>i</i></sub>", p.track);
+    struct vec2 c1 = fig_fv(&v, p.wheel[1].contact), c0 = fig_fv(&v, p.wheel[0].contact),
+                f = fig_fv(&v, foot);
+    /* below the road, and below the point when it lies under the road (B_i) */
+    double low = fmin(0, R.z) * scale - 6;
+    struct scene_item *d;
+    d = scene_dimension(sc, c1, f, low, t1);
+    if (d)
+        d->text_size = 8;
+    d = scene_dimension(sc, f, c0, low, t2);
+    if (d)
+        d->text_size = 8;
+    d = scene_dimension(sc, c1, c0, low - 7, tt);
+    if (d)
+        d->text_size = 8;
+    if (tag)
+        scene_text(sc, ROLE_TEXT,
+                   fig_fv(&v, (struct point2){-half, fig_pose_top(a, &p) + 0.08}), tag,
+                   SCENE_ANCHOR_NE);
+    return scene_ok(sc) ? RB_OK : RB_ENOMEM;
+}
+
+static enum rb_status build_9_4(const struct vehicle *veh, const double *val, struct scene *sc)
+{
+    struct axle_params a;
+    fig_axle_select(veh, val[1], val[2], &a);
+    const double scale = 52, phi = val[0] * DEG;
+    static const char *const tags[3] = {"(a) about <i>M</i><sub><i>i</i></sub>",
+                                        "(b) about <i>T</i><sub><i>i</i></sub>",
+                                        "(c) about <i>B</i><sub><i>i</i></sub>"};
+    double cursor = 0;
+    for (int k = 0; k < 3; k++) {
+        size_t first = sc->nitems;
+        enum rb_status st = panel_about(sc, &a, phi, (enum axle_about)k, (struct vec2){0, 0},
+                                        scale, tags[k]);
+        if (st)
+            return st;
+        fig_place_below(sc, first, 0, &cursor, 8);
+    }
+    fig_fit(sc, 6);
+    return scene_ok(sc) ? RB_OK : RB_ENOMEM;
+}
+
+const struct fig_def fig_def_9_4 = {
+    .id = "9.4",
+    .title = "Roll about different body points",
+    .caption = "One axle in front view, the body rolled by the same angle about the track "
+               "invariant point M_i, a higher point T_i and a lower point B_i (dashed: the "
+               "reference pose). The track hardly changes, but only about M_i do the contact "
+               "patches stay symmetric about the point.",
+    .book_figure = "Fig. 9.4",
+    .batch = true,
+    .params = p_about3,
+    .nparams = sizeof p_about3 / sizeof p_about3[0],
+    .build = build_9_4,
+};
+
+static enum rb_status build_9_6(const struct vehicle *veh, const double *val, struct scene *sc)
+{
+    struct axle_params a;
+    fig_axle_select(veh, val[1], val[2], &a);
+    const double scale = 70, phi = val[0] * DEG;
+    struct fig_fv v = {{0, 0}, scale};
+    struct axle_pose p[3];
+    for (int k = 0; k < 3; k++) {
+        struct axle_pose_in in = {.phi = phi, .about = (enum axle_about)k};
+        enum rb_status st = axle_pose(&a, &in, &p[k]);
+        if (st)
+            return st;
+    }
+    double half = a.t / 2 + 0.35;
+    fig_road(sc, &v, -half, half);
+    /* B dashed, T thin, M thick on top: three nearly equal poses */
+    size_t first = sc->nitems;
+    fig_draw_axle(sc, &v, &a, &p[2], true);
+    for (size_t i = first; i < sc->nitems; i++)
+        sc->items[i].role = ROLE_REFERENCE;
+    first = sc->nitems;
+    fig_draw_axle(sc, &v, &a, &p[1], false);
+    for (size_t i = first; i < sc->nitems; i++) {
+        struct scene_item *it = &sc->items[i];
+        if (it->style == SCENE_THICK)
+            it->style = SCENE_THIN;
+        it->filled = it->kind == SCENE_POINT ? it->filled : false;
+    }
+    fig_draw_axle(sc, &v, &a, &p[0], false);
+    static const enum scene_anchor an[3] = {SCENE_ANCHOR_E, SCENE_ANCHOR_E, SCENE_ANCHOR_E};
+    for (int k = 0; k < 3; k++) {
+        scene_point(sc, ROLE_POINT, fig_fv(&v, p[k].about), about_labels[k], an[k]);
+        fig_contacts(sc, &v, &p[k], ROLE_POINT);
+    }
+    char t[160];
+    snprintf(t, sizeof t, "thick: about <i>M</i><sub><i>i</i></sub>   thin: about <i>T</i><sub><i>i</i></sub>"
+                          "   dashed: about <i>B</i><sub><i>i</i></sub>   (<i>φ</i> = %g°)",
+             val[0]);
+    double low = fmin(fmin(p[2].about.z, p[1].about.z), 0) - 0.08; /* B_i may be below the road */
+    struct scene_item *it = scene_text(sc, ROLE_TEXT, fig_fv(&v, (struct point2){0, low}), t,
+                                       SCENE_ANCHOR_S);
+    if (it)
+        it->text_size = 8.5;
+    fig_fit(sc, 6);
+    return scene_ok(sc) ? RB_OK : RB_ENOMEM;
+}
+
+const struct fig_def fig_def_9_6 = {
+    .id = "9.6",
+    .title = "Three rolls superimposed",
+    .caption = "The three rolls of Fig. 9.4 drawn over each other: about M_i (thick), T_i (thin) "
+               "and B_i (dashed). Apart from a small sideways shift they are almost the same, so "
+               "the body does not care which point it is said to roll about.",
+    .book_figure = "Fig. 9.6",
+    .batch = true,
+    .params = p_about3,
+    .nparams = sizeof p_about3 / sizeof p_about3[0],
+    .build = build_9_6,
+};
+
+/* --- Fig. 9.5 ------------------------------------------------------------ */
+
+static const struct fig_param_spec p_9_5[] = {
+    {"phi", FIGP_NUMBER, 8, -15, 15, 1, "deg", NULL, "roll angle φ (positive left side up)"},
+    {"axle", FIGP_CHOICE, 0, 0, 1, 1, "", fig_axle_names,
+     "the axle whose track and tyres the three layouts share"},
+};
+
+static enum rb_status build_9_5(const struct vehicle *veh, const double *val, struct scene *sc)
+{
+    const double scale = 52, phi = val[0] * DEG;
+    static const enum susp_layout order[3] = {SUSP_SWING_ARM, SUSP_MACPHERSON,
+                                              SUSP_DOUBLE_WISHBONE};
+    static const char *const tags[3] = {"(a) swing arm", "(b) MacPherson strut",
+                                        "(c) double wishbone"};
+    const struct axle_params *base = val[1] > 0.5 ? &veh->rear : &veh->front;
+    double cursor = 0;
+    for (int k = 0; k < 3; k++) {
+        struct axle_params a;
+        vehicle_default_axle(base, order[k], &a);
+        struct fig_fv v = {{0, 0}, scale};
+        size_t first = sc->nitems;
+        struct axle_pose_in in0 = {.phi = 0}, in = {.phi = phi};
+        struct axle_pose p0, p;
+        enum rb_status st = axle_pose(&a, &in0, &p0);
+        if (!st)
+            st = axle_pose(&a, &in, &p);
+        if (st)
+            return st;
+        double half = a.t / 2 + 0.35;
+        fig_road(sc, &v, -half, half);
+        fig_draw_axle(sc, &v, &a, &p0, true);
+        fig_draw_axle(sc, &v, &a, &p, false);
+        scene_line(sc, SCENE_CENTRE, ROLE_AXIS, fig_fv(&v, (struct point2){p.about.y, -0.05}),
+                   fig_fv(&v, (struct point2){p.about.y, 0.75}));
+        scene_point(sc, ROLE_POINT, fig_fv(&v, p.about), "<i>M</i><sub><i>i</i></sub>",
+                    SCENE_ANCHOR_SE);
+        fig_contacts(sc, &v, &p, ROLE_POINT);
+        char tt[64];
+        metres(tt, sizeof tt, "<i>t</i><sub><i>i</i></sub>", p.track);
+        struct scene_item *d = scene_dimension(sc, fig_fv(&v, p.wheel[1].contact),
+                                               fig_fv(&v, p.wheel[0].contact), -6, tt);
+        if (d)
+            d->text_size = 8;
+        scene_text(sc, ROLE_TEXT,
+                   fig_fv(&v, (struct point2){-half, fig_pose_top(&a, &p) + 0.08}), tags[k],
+                   SCENE_ANCHOR_NE);
+        fig_place_below(sc, first, 0, &cursor, 8);
+    }
+    fig_fit(sc, 6);
+    return scene_ok(sc) ? RB_OK : RB_ENOMEM;
+}
+
+const struct fig_def fig_def_9_5 = {
+    .id = "9.5",
+    .title = "Roll about the track invariant point for three layouts",
+    .caption = "Swing arm, MacPherson strut and double wishbone, each rolled about its own "
+               "track invariant point M_i: reference pose dashed, rolled pose thick. The "
+               "contact patches stay symmetric about M_i; the camber changes differ.",
+    .book_figure = "Fig. 9.5",
+    .batch = true,
+    .params = p_9_5,
+    .nparams = sizeof p_9_5 / sizeof p_9_5[0],
+    .build = build_9_5,
+};
+
+/* --- Fig. 9.7 ------------------------------------------------------------ */
+
+static const struct fig_param_spec p_9_7[] = {
+    {"phi", FIGP_NUMBER, 8, -15, 15, 1, "deg", NULL, "roll angle φ (positive left side up)"},
+    {"lift", FIGP_NUMBER, 0.04, -0.1, 0.1, 0.01, "m", NULL, "suspension jacking: body lift z_i"},
+    {"axle", FIGP_CHOICE, 0, 0, 1, 1, "", fig_axle_names, "which axle of the vehicle"},
+    {"suspension", FIGP_CHOICE, 1, 0, 3, 1, "", fig_layout_names,
+     "layout: the vehicle's own, or a default axle of that layout"},
+};
+
+static enum rb_status build_9_7(const struct vehicle *veh, const double *val, struct scene *sc)
+{
+    struct axle_params a;
+    fig_axle_select(veh, val[2], val[3], &a);
+    const double scale = 52, phi = val[0] * DEG, lift = val[1];
+    struct axle_pose p0, pa, pb;
+    struct axle_pose_in in0 = {0}, ina = {.phi = phi}, inb = {.phi = phi, .heave = lift};
+    enum rb_status st = axle_pose(&a, &in0, &p0);
+    if (!st)
+        st = axle_pose(&a, &ina, &pa);
+    if (!st)
+        st = axle_pose(&a, &inb, &pb);
+    if (st)
+        return st;
+    struct point2 qz;
+    st = axle_jacking_centre(&a, phi, lift, &qz);
+    if (st && st != RB_ERANGE)
+        return st;
+    double half = a.t / 2 + 0.35;
+    static const char *const tags[3] = {"(a) roll", "(b) roll and jacking",
+                                        "(c) both: a rotation about <i>Q</i><sub><i>z</i></sub>"};
+    const struct axle_pose *poses[2] = {&pa, &pb};
+    double cursor = 0, top = fmax(fig_pose_top(&a, &pa), fig_pose_top(&a, &pb)) + 0.08;
+    for (int k = 0; k < 3; k++) {
+        struct fig_fv v = {{0, 0}, scale};
+        size_t first = sc->nitems;
+        fig_road(sc, &v, -half, half);
+        if (k < 2) {
+            fig_draw_axle(sc, &v, &a, &p0, true);
+            fig_draw_axle(sc, &v, &a, poses[k], false);
+            scene_point(sc, ROLE_POINT, fig_fv(&v, poses[k]->about), "<i>M</i><sub><i>i</i></sub>",
+                        SCENE_ANCHOR_NE);
+            fig_contacts(sc, &v, poses[k], ROLE_POINT);
+        } else {
+            fig_draw_axle(sc, &v, &a, &pa, true);
+            fig_draw_axle(sc, &v, &a, &pb, false);
+            if (!st) {
+                /* Q_z is fixed by the motion: its road position is its body position */
+                scene_point(sc, ROLE_HIGHLIGHT, fig_fv(&v, qz), "<i>Q</i><sub><i>z</i></sub>",
+                            SCENE_ANCHOR_NW);
+                scene_line(sc, SCENE_THIN, ROLE_AXIS, fig_fv(&v, qz),
+                           fig_fv(&v, pb.about));
+            }
+            scene_point(sc, ROLE_POINT, fig_fv(&v, pb.about), "<i>M</i><sub><i>i</i></sub>",
+                        SCENE_ANCHOR_NE);
+        }
+        if (k == 1) {
+            /* the lift, beside the body */
+            struct point2 m0 = p0.about, m1 = pb.about;
+            char tz[64];
+            snprintf(tz, sizeof tz, "<i>z</i><sub><i>i</i></sub> = %.0f mm", lift * 1000);
+            struct vec2 a0 = fig_fv(&v, (struct point2){m0.y, m0.z}),
+                        a1 = fig_fv(&v, (struct point2){m0.y, m1.z});
+            if (fabs(lift) > 1e-4) {
+                /* on the far side of the centre line from the labels */
+                struct scene_item *d = scene_dimension(sc, a0, a1, a1.y > a0.y ? 10 : -10, tz);
+                if (d)
+                    d->text_size = 8;
+                struct scene_item *r = scene_point(sc, ROLE_REFERENCE, a0, NULL, SCENE_ANCHOR_C);
+                if (r)
+                    r->filled = false;
+            }
+        }
+        scene_text(sc, ROLE_TEXT, fig_fv(&v, (struct point2){-half, top}), tags[k],
+                   SCENE_ANCHOR_NE);
+        fig_place_below(sc, first, 0, &cursor, 8);
+    }
+    fig_fit(sc, 6);
+    return scene_ok(sc) ? RB_OK : RB_ENOMEM;
+}
+
+const struct fig_def fig_def_9_7 = {
+    .id = "9.7",
+    .title = "Roll with and without suspension jacking",
+    .caption = "The same roll without (a) and with (b) a lift of the body by jacking; drawn "
+               "together (c) the combined motion is one rotation about the point Q_z, level "
+               "with M_i and off the centre line by z_i / phi.",
+    .book_figure = "Fig. 9.7",
+    .batch = true,
+    .params = p_9_7,
+    .nparams = sizeof p_9_7 / sizeof p_9_7[0],
+    .build = build_9_7,
+};
+
+const char *fig_about_name(int k)
+{
+    return k >= 0 && k < 3 ? about_names[k] : NULL;
+}

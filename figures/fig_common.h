@@ -1,0 +1,37 @@
+/* fig_common.h - what the figure builders (figures/fig_*.c) share: fitting the
+ * page round a drawing, so margins are balanced whatever the model puts where,
+ * and small conversions between model metres and page millimetres.
+ *
+ * No cairo here: text extents are estimated from the markup (about half an em
+ * per character, 1.2 em per line), which is what a margin needs.
+ */
+#ifndef ROLLAB_FIG_COMMON_H
+#define ROLLAB_FIG_COMMON_H
+
+#include "scene.h"
+
+struct fig_bbox {
+    double x0, y0, x1, y1; /* mm; x0 > x1 when empty */
+};
+
+/* The extent of everything drawn, labels included (estimated). */
+struct fig_bbox fig_scene_bbox(const struct scene *sc);
+/* Move every point so that the drawing sits `margin` mm inside the page, and set
+ * the page size to the drawing plus the margins. */
+void fig_fit(struct scene *sc, double margin);
+/* The same for the items from index `first` on. */
+struct fig_bbox fig_items_bbox(const struct scene *sc, size_t first);
+/* Move the items from index `first` on by (dx, dy) mm. */
+void fig_shift(struct scene *sc, size_t first, double dx, double dy);
+/* Stack panels top to bottom: move the items from `first` on so that their top
+ * is at *cursor and their horizontal centre at centre_x; then *cursor becomes
+ * their bottom minus gap. */
+void fig_place_below(struct scene *sc, size_t first, double centre_x, double *cursor, double gap);
+/* Panels left to right: move the items from `first` on horizontally so that
+ * their left edge is at *cursor; *cursor becomes their right edge plus gap. */
+void fig_place_right(struct scene *sc, size_t first, double *cursor, double gap);
+
+/* A panel's tag ("(a)") above the top-left corner of the items from `first` on. */
+void fig_tag_panel(struct scene *sc, size_t first, const char *markup);
+
+#endif

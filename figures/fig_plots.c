@@ -1,0 +1,332 @@
+/* fig_plots.c - the plots of §9.6-9.8 and §9.9, computed by the model:
+ *   "plot-step"   step steer time histories of roll angle, lateral acceleration
+ *                 and the lateral load transfers of both axles, with roll
+ *                 inertia (model/dynamics.h, dyn_simulate) and without it (the
+ *                 quasi-static model of the same run);
+ *   "plot-modes"  natural frequency and damping ratio of the roll and the
+ *                 yaw/sideslip modes against speed (model/modes.h);
+ *   "plot-camber" camber of the right wheel against roll for the three layouts,
+ *                 exact pose (model/axle.h) and the first-order line of eq. (9.52).
+ * Built with figures/plot.h.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "fig_plots.h"
+
+#include "axle.h"
+#include "dynamics.h"
+#include "fig_axle.h"
+#include "fig_common.h"
+#include "maneuver.h"
+#include "modes.h"
+#include "plot.h"
+#include "registry.h"
+
+#define DEG (M_PI / 180.0)
+#define PLOT_W 120.0
+
+/* --- plot-step ------------------------------------------------------------ */
+
+static const struct fig_param_spec p_step[] = {
+    {"speed", FIGP_NUMBER, 100, 20, 200, 10, "km/h", NULL, "forward speed"},
+    {"steer", FIGP_NUMBER, 1, 0.1, 4, 0.1, "deg", NULL, "road-wheel steer angle of the step"},
+    {"duration", FIGP_NUMBER, 2, 1, 10, 0.5, "s", NULL, "length of the run"},
+};
+
+enum rb_status fig_plot_run(const struct dyn_run *run, const char *title, struct scene *sc)
+{
+    size_t n = run->n;
+    if (n < 2)
+        return RB_EINVAL;
+    double *buf = malloc(sizeof(double) * n * 9);
+    if (!buf)
+        return RB_ENOMEM;
+    double *t = buf, *y[8];
+    for (int k = 0; k < 8; k++)
+        y[k] = buf + n * (size_t)(k + 1);
+    for (size_t i = 0; i < n; i++) {
+        const struct dyn_sample *s = &run->s[i];
+        t[i] = s->t;
+        y[0][i] = s->phi / DEG;
+        y[1][i] = s->phi_qs / DEG;
+        y[2][i] = s->ay_M;
+        y[3][i] = s->ay_qs;
+        y[4][i] = s->dZ1 / 1000;
+        y[5][i] = s->dZ1_qs / 1000;
+        y[6][i] = s->dZ2 / 1000;
+        y[7][i] = s->dZ2_qs / 1000;
+    }
+    static const char *const ylabels[4] = {"<i>φ</i> (°)", "<i>a</i><sub><i>y</i></sub> (m/s²)",
+                                           "Δ<i>Z</i><sub>1</sub> (kN)",
+                                           "Δ<i>Z</i><sub>2</sub> (kN)"};
+    const double ph = 30, gap = 9;
+    struct plot_series legend[2];
+    enum rb_status st = RB_OK;
+    for (int k = 0; k < 4 && !st; k++) {
+        struct plot_series s[2] = {
+            {t, y[2 * k], n, "with roll inertia", ROLE_PLOT_1, SCENE_THICK},
+            {t, y[2 * k + 1], n, "without roll inertia (quasi-static)", ROLE_PLOT_2,
+             SCENE_HIDDEN},
+        };
+        legend[0] = s[0];
+        legend[1] = s[1];
+        struct plot_spec spec = {.xlabel = k == 3 ? "<i>t</i> (s)" : NULL,
+                                 .ylabel = ylabels[k],
+                                 .series = s,
+                                 .nseries = 2,
+                                 .fixed_x = true,
+                                 .x0 = t[0],
+                                 .x1 = t[n - 1],
+                                 .zero_line = true,
+                                 .x_tick_labels = true};
+        st = plot_draw(sc, (struct vec2){0, -k * (ph + gap)}, PLOT_W, ph, &spec);
+    }
+    if (!st) {
+        plot_legend(sc, (struct vec2){0, ph + 10}, legend, 2, true);
+        if (title)
+            scene_text(sc, ROLE_TEXT, (struct vec2){0, ph + 13}, title, SCENE_ANCHOR_NE);
+    }
+    free(buf);
+    if (st)
+        return st;
+    fig_fit(sc, 6);
+    return scene_ok(sc) ? RB_OK : RB_ENOMEM;
+}
+
+static enum rb_status build_step(const struct vehicle *veh, const double *val, struct scene *sc)
+{
+    struct dyn_params dp;
+    enum rb_status st = dyn_params_from_vehicle(veh, &dp);
+    if (st)
+        return st;
+    struct maneuver m;
+    maneuver_init(&m, MANEUVER_STEP, val[1] * DEG);
+    struct dyn_sim_opts o = {.speed = val[0] / 3.6, .duration = val[2], .rate = 200};
+    struct dyn_run run = {0};
+    st = dyn_simulate(&dp, &m, &o, &run);
+    maneuver_free(&m);
+    if (st)
+        return st;
+    char title[128];
+    snprintf(title, sizeof title, "Step steer of %.1f° at %.0f km/h", val[1], val[0]);
+    st = fig_plot_run(&run, title, sc);
+    dyn_run_free(&run);
+    return st;
+}
+
+const struct fig_def fig_def_plot_step = {
+    .id = "plot-step",
+    .title = "Step steer with and without roll inertia",
+    .caption = "Time histories after a step of steer: roll angle, lateral acceleration of M and "
+               "the lateral load transfers of the front and rear axle (eq. 9.46), computed with "
+               "the roll degree of freedom (eqs. 9.40-9.45) and with roll following the lateral "
+               "force at once. Both settle to the same steady state; only the transient differs.",
+    .book_figure = NULL,
+    .batch = true,
+    .params = p_step,
+    .nparams = sizeof p_step / sizeof p_step[0],
+    .build = build_step,
+};
+
+/* --- plot-modes ----------------------------------------------------------- */
+
+static const struct fig_param_spec p_modes[] = {
+    {"speed_max", FIGP_NUMBER, 180, 40, 300, 10, "km/h", NULL, "highest speed of the sweep"},
+};
+
+enum { MODE_SPEEDS = 120 };
+
+static enum rb_status build_modes(const struct vehicle *veh, const double *val,
+                                  struct scene *sc)
+{
+    struct dyn_params dp;
+    enum rb_status st = dyn_params_from_vehicle(veh, &dp);
+    if (st)
+        return st;
+    double vmax = val[0], vmin = 10;
+    double speeds[MODE_SPEEDS], kmh[MODE_SPEEDS];
+    for (int i = 0; i < MODE_SPEEDS; i++) {
+        kmh[i] = vmin + (vmax - vmin) * i / (MODE_SPEEDS - 1);
+        speeds[i] = kmh[i] / 3.6;
+    }
+    struct modes_result res[MODE_SPEEDS];
+    st = modes_sweep(&dp, speeds, MODE_SPEEDS, res);
+    if (st)
+        return st;
+    /* Follow each mode by continuity of its eigenvalue: where the two pairs are
+     * strongly coupled the energy-based names swap, and a curve that jumps from
+     * one pair to the other would be an artefact.  Each curve keeps the name the
+     * model gives at the lowest speed where it appears.  An overdamped
+     * (real) pair has no frequency and is not drawn. */
+    double f[2][MODE_SPEEDS], z[2][MODE_SPEEDS], pre[2] = {NAN, NAN}, pim[2] = {NAN, NAN};
+    for (int i = 0; i < MODE_SPEEDS; i++) {
+        const struct modes_mode *c[2] = {NULL, NULL};
+        int nc = 0;
+        for (size_t j = 0; j < res[i].n && nc < 2; j++)
+            if (res[i].mode[j].im > 0)
+                c[nc++] = &res[i].mode[j];
+        const struct modes_mode *as[2] = {NULL, NULL};
+        for (int k = 0; k < nc; k++) {
+            /* the curve it continues, else the one its name says */
+            int best = c[k]->kind == MODES_ROLL ? 0 : 1;
+            double dbest = HUGE_VAL;
+            for (int s2 = 0; s2 < 2; s2++)
+                if (!isnan(pre[s2])) {
+                    double dd = hypot(c[k]->re - pre[s2], c[k]->im - pim[s2]);
+                    if (dd < dbest) {
+                        dbest = dd;
+                        best = s2;
+                    }
+                }
+            if (as[best]) { /* both nearer the same curve: give the other one the rest */
+                double d0 = hypot(as[best]->re - pre[best], as[best]->im - pim[best]);
+                if (dbest < d0) {
+                    as[1 - best] = as[best];
+                    as[best] = c[k];
+                } else {
+                    as[1 - best] = c[k];
+                }
+            } else {
+                as[best] = c[k];
+            }
+        }
+        for (int s2 = 0; s2 < 2; s2++) {
+            f[s2][i] = as[s2] ? as[s2]->omega_n / (2 * M_PI) : NAN;
+            z[s2][i] = as[s2] ? as[s2]->zeta : NAN;
+            pre[s2] = as[s2] ? as[s2]->re : NAN;
+            pim[s2] = as[s2] ? as[s2]->im : NAN;
+        }
+    }
+    const double ph = 40, gap = 12;
+    struct plot_series sf[2] = {
+        {kmh, f[0], MODE_SPEEDS, "roll", ROLE_PLOT_1, SCENE_THICK},
+        {kmh, f[1], MODE_SPEEDS, "yaw/sideslip", ROLE_PLOT_2, SCENE_HIDDEN},
+    };
+    struct plot_series sz[2] = {
+        {kmh, z[0], MODE_SPEEDS, "roll", ROLE_PLOT_1, SCENE_THICK},
+        {kmh, z[1], MODE_SPEEDS, "yaw/sideslip", ROLE_PLOT_2, SCENE_HIDDEN},
+    };
+    struct plot_spec a = {.xlabel = NULL, .ylabel = "natural frequency (Hz)", .series = sf,
+                          .nseries = 2, .fixed_x = true, .x0 = 0, .x1 = vmax,
+                          .fixed_y = false, .x_tick_labels = true};
+    st = plot_draw(sc, (struct vec2){0, 0}, PLOT_W, ph, &a);
+    if (st)
+        return st;
+    struct plot_spec b = a;
+    b.ylabel = "damping ratio";
+    b.xlabel = "speed (km/h)";
+    b.series = sz;
+    st = plot_draw(sc, (struct vec2){0, -(ph + gap)}, PLOT_W, ph, &b);
+    if (st)
+        return st;
+    plot_legend(sc, (struct vec2){0, ph + 12}, sf, 2, true);
+    /* where the yaw/sideslip pair is real (overdamped) it has no frequency: say so */
+    int first = -1;
+    for (int i = 0; i < MODE_SPEEDS && first < 0; i++)
+        if (!isnan(f[1][i]))
+            first = i;
+    if (first > 0) {
+        char note[128];
+        snprintf(note, sizeof note, "below %.0f km/h the yaw/sideslip mode is overdamped",
+                 kmh[first]);
+        struct scene_item *it = scene_text(sc, ROLE_TEXT, (struct vec2){PLOT_W - 2, 2}, note,
+                                           SCENE_ANCHOR_NW);
+        if (it)
+            it->text_size = 8;
+    }
+    fig_fit(sc, 6);
+    return scene_ok(sc) ? RB_OK : RB_ENOMEM;
+}
+
+const struct fig_def fig_def_plot_modes = {
+    .id = "plot-modes",
+    .title = "Roll and yaw/sideslip modes against speed",
+    .caption = "Natural frequency and damping ratio of the two free modes of the linear handling "
+               "model with roll (states v, r, phi and its rate), from the eigenvalues of its "
+               "4 x 4 matrix at each speed.",
+    .book_figure = NULL,
+    .batch = true,
+    .params = p_modes,
+    .nparams = sizeof p_modes / sizeof p_modes[0],
+    .build = build_modes,
+};
+
+/* --- plot-camber ---------------------------------------------------------- */
+
+static const struct fig_param_spec p_camber[] = {
+    {"phi_max", FIGP_NUMBER, 8, 1, 15, 1, "deg", NULL, "largest roll angle of the sweep"},
+    {"axle", FIGP_CHOICE, 0, 0, 1, 1, "", fig_axle_names,
+     "the axle whose track and tyres the three layouts share"},
+};
+
+enum { CAMBER_N = 81 };
+
+static enum rb_status build_camber(const struct vehicle *veh, const double *val,
+                                   struct scene *sc)
+{
+    static const enum susp_layout order[3] = {SUSP_SWING_ARM, SUSP_MACPHERSON,
+                                              SUSP_DOUBLE_WISHBONE};
+    static const char *const names[3] = {"swing arm", "MacPherson strut", "double wishbone"};
+    static const enum scene_role roles[3] = {ROLE_PLOT_1, ROLE_PLOT_2, ROLE_PLOT_3};
+    const struct axle_params *base = val[1] > 0.5 ? &veh->rear : &veh->front;
+    double phi[CAMBER_N], exact[3][CAMBER_N], lin[3][CAMBER_N];
+    for (int i = 0; i < CAMBER_N; i++)
+        phi[i] = -val[0] + 2 * val[0] * i / (CAMBER_N - 1);
+    for (int k = 0; k < 3; k++) {
+        struct axle_params a;
+        vehicle_default_axle(base, order[k], &a);
+        struct axle_first_order fo;
+        enum rb_status st = axle_first_order(&a, &fo);
+        if (st)
+            return st;
+        struct axle_pose p0;
+        struct axle_pose_in in0 = {0};
+        st = axle_pose(&a, &in0, &p0);
+        if (st)
+            return st;
+        for (int i = 0; i < CAMBER_N; i++) {
+            struct axle_pose p;
+            struct axle_pose_in in = {.phi = phi[i] * DEG};
+            /* a roll the linkage cannot reach leaves a gap in the curve */
+            exact[k][i] = axle_pose(&a, &in, &p) == RB_OK
+                              ? (p.wheel[1].camber - p0.wheel[1].camber) / DEG
+                              : NAN;
+            lin[k][i] = fo.camber_gain * phi[i]; /* eq. (9.52), right wheel: +Δγ */
+        }
+    }
+    struct plot_series s[6];
+    for (int k = 0; k < 3; k++) {
+        s[2 * k] = (struct plot_series){phi, exact[k], CAMBER_N, names[k], roles[k], SCENE_THICK};
+        s[2 * k + 1] = (struct plot_series){phi, lin[k], CAMBER_N, NULL, roles[k], SCENE_HIDDEN};
+    }
+    struct plot_spec spec = {.xlabel = "roll angle <i>φ</i> (°)",
+                             .ylabel = "camber change of the right wheel, Δ<i>γ</i> (°)",
+                             .series = s, .nseries = 6, .fixed_x = true, .x0 = -val[0],
+                             .x1 = val[0], .zero_line = true, .x_tick_labels = true};
+    enum rb_status st = plot_draw(sc, (struct vec2){0, 0}, PLOT_W, 80, &spec);
+    if (st)
+        return st;
+    plot_legend(sc, (struct vec2){4, 78}, s, 6, false);
+    struct scene_item *it = scene_text(sc, ROLE_TEXT, (struct vec2){PLOT_W - 3, 3},
+                                       "solid: exact linkage   dashed: eq. (9.52)", SCENE_ANCHOR_NW);
+    if (it)
+        it->text_size = 8;
+    fig_fit(sc, 6);
+    return scene_ok(sc) ? RB_OK : RB_ENOMEM;
+}
+
+const struct fig_def fig_def_plot_camber = {
+    .id = "plot-camber",
+    .title = "Camber against roll for three suspension layouts",
+    .caption = "Camber change of the right wheel (top outward positive) as the body rolls "
+               "about the track invariant point, for a swing arm, a MacPherson strut and a double "
+               "wishbone of the same track: the exact linkage (solid) and the first-order "
+               "gain of eq. (9.52) (dashed).",
+    .book_figure = NULL,
+    .batch = true,
+    .params = p_camber,
+    .nparams = sizeof p_camber / sizeof p_camber[0],
+    .build = build_camber,
+};

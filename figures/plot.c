@@ -1,0 +1,188 @@
+#include "plot.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#define TICK 1.6      /* tick length, mm */
+#define NUM_PT 8      /* tick numbers, pt */
+#define LABEL_PT 9    /* axis labels, pt */
+
+double plot_nice_step(double lo, double hi, int target)
+{
+    double span = fabs(hi - lo);
+    if (!(span > 0) || !isfinite(span))
+        return 1;
+    if (target < 1)
+        target = 1;
+    double raw = span / target, p = pow(10, floor(log10(raw))), f = raw / p;
+    double nice = f < 1.5 ? 1 : f < 3.5 ? 2 : f < 7.5 ? 5 : 10;
+    return nice * p;
+}
+
+/* Range of the finite values of one coordinate over all series. */
+static bool data_range(const struct plot_spec *s, bool use_y, double *lo, double *hi)
+{
+    *lo = HUGE_VAL;
+    *hi = -HUGE_VAL;
+    for (size_t k = 0; k < s->nseries; k++)
+        for (size_t i = 0; i < s->series[k].n; i++) {
+            double v = use_y ? s->series[k].y[i] : s->series[k].x[i];
+            double other = use_y ? s->series[k].x[i] : s->series[k].y[i];
+            if (!isfinite(v) || !isfinite(other))
+                continue;
+            *lo = fmin(*lo, v);
+            *hi = fmax(*hi, v);
+        }
+    return *hi >= *lo;
+}
+
+/* Pad a range out to whole ticks; a flat range gets some height. */
+static void nice_range(double *lo, double *hi, double *step, int target)
+{
+    if (*hi - *lo < 1e-12 * fmax(1, fabs(*hi))) {
+        double d = fabs(*hi) > 0 ? 0.5 * fabs(*hi) : 1;
+        *lo -= d;
+        *hi += d;
+    }
+    *step = plot_nice_step(*lo, *hi, target);
+    *lo = floor(*lo / *step + 1e-9) * *step;
+    *hi = ceil(*hi / *step - 1e-9) * *step;
+}
+
+/* A tick number: as many decimals as the step needs, a real minus sign. */
+static void tick_text(char *buf, size_t n, double v, double step)
+{
+    int dec = step >= 1 ? 0 : (int)ceil(-log10(step) - 1e-9);
+    if (fabs(v) < 0.5 * step * 1e-6)
+        v = 0;
+    char tmp[32];
+    snprintf(tmp, sizeof tmp, "%.*f", dec, fabs(v));
+    snprintf(buf, n, "%s%s", v < 0 ? "−" : "", tmp);
+}
+
+enum rb_status plot_draw(struct scene *sc, struct vec2 origin, double w, double h,
+                         const struct plot_spec *spec)
+{
+    if (!(w > 0) || !(h > 0))
+        return RB_EINVAL;
+    double x0 = spec->x0, x1 = spec->x1, y0 = spec->y0, y1 = spec->y1, xs, ys;
+    if (!spec->fixed_x && !data_range(spec, false, &x0, &x1))
+        return RB_EINVAL;
+    if (!spec->fixed_y && !data_range(spec, true, &y0, &y1))
+        return RB_EINVAL;
+    if (spec->fixed_x)
+        xs = plot_nice_step(x0, x1, (int)fmax(2, w / 22));
+    else
+        nice_range(&x0, &x1, &xs, (int)fmax(2, w / 22));
+    if (spec->fixed_y)
+        ys = plot_nice_step(y0, y1, (int)fmax(2, h / 12));
+    else
+        nice_range(&y0, &y1, &ys, (int)fmax(2, h / 12));
+    if (!(x1 > x0) || !(y1 > y0))
+        return RB_EINVAL;
+#define PX(v) (origin.x + ((v) - x0) / (x1 - x0) * w)
+#define PY(v) (origin.y + ((v) - y0) / (y1 - y0) * h)
+
+    /* the frame */
+    struct vec2 box[4] = {{origin.x, origin.y}, {origin.x + w, origin.y},
+                          {origin.x + w, origin.y + h}, {origin.x, origin.y + h}};
+    scene_polygon(sc, SCENE_THIN, ROLE_AXIS, box, 4, false);
+    if (spec->zero_line && y0 < 0 && y1 > 0)
+        scene_line(sc, SCENE_CENTRE, ROLE_AXIS, (struct vec2){origin.x, PY(0)},
+                   (struct vec2){origin.x + w, PY(0)});
+    char buf[64];
+    double widest = 0;
+    for (double v = x0; v <= x1 + 1e-9 * xs; v += xs) {
+        double px = PX(v);
+        scene_line(sc, SCENE_THIN, ROLE_AXIS, (struct vec2){px, origin.y},
+                   (struct vec2){px, origin.y + TICK});
+        if (spec->x_tick_labels) {
+            tick_text(buf, sizeof buf, v, xs);
+            struct scene_item *it =
+                scene_text(sc, ROLE_TEXT, (struct vec2){px, origin.y - 0.6}, buf, SCENE_ANCHOR_S);
+            if (it)
+                it->text_size = NUM_PT;
+        }
+    }
+    for (double v = y0; v <= y1 + 1e-9 * ys; v += ys) {
+        double py = PY(v);
+        scene_line(sc, SCENE_THIN, ROLE_AXIS, (struct vec2){origin.x, py},
+                   (struct vec2){origin.x + TICK, py});
+        tick_text(buf, sizeof buf, v, ys);
+        widest = fmax(widest, (double)strlen(buf));
+        struct scene_item *it =
+            scene_text(sc, ROLE_TEXT, (struct vec2){origin.x - 0.8, py}, buf, SCENE_ANCHOR_W);
+        if (it)
+            it->text_size = NUM_PT;
+    }
+    /* labels: x below the numbers, y above the axis (no rotated text on a page
+     * a terminal must also show) */
+    if (spec->xlabel) {
+        struct scene_item *it = scene_text(
+            sc, ROLE_TEXT, (struct vec2){origin.x + w / 2, origin.y - (spec->x_tick_labels ? 5.2 : 1)},
+            spec->xlabel, SCENE_ANCHOR_S);
+        if (it)
+            it->text_size = LABEL_PT;
+    }
+    if (spec->ylabel) {
+        struct scene_item *it = scene_text(
+            sc, ROLE_TEXT, (struct vec2){origin.x + 0.3, origin.y + h + 0.8}, spec->ylabel,
+            SCENE_ANCHOR_NE);
+        if (it)
+            it->text_size = LABEL_PT;
+    }
+
+    /* the series, broken at non-finite values */
+    for (size_t k = 0; k < spec->nseries; k++) {
+        const struct plot_series *s = &spec->series[k];
+        size_t i = 0;
+        while (i < s->n) {
+            while (i < s->n && !(isfinite(s->x[i]) && isfinite(s->y[i])))
+                i++;
+            size_t j = i;
+            while (j < s->n && isfinite(s->x[j]) && isfinite(s->y[j]))
+                j++;
+            if (j - i >= 2) {
+                struct vec2 pts[512];
+                /* long runs are added in chunks sharing their end points */
+                for (size_t a = i; a + 1 < j;) {
+                    size_t m = 0, b = a;
+                    for (; b < j && m < 512; b++, m++)
+                        pts[m] = (struct vec2){PX(s->x[b]), PY(s->y[b])};
+                    scene_polyline(sc, s->style, s->role, pts, m);
+                    a = b - 1;
+                    if (b >= j)
+                        break;
+                }
+            }
+            i = j;
+        }
+    }
+#undef PX
+#undef PY
+    return scene_ok(sc) ? RB_OK : RB_ENOMEM;
+}
+
+void plot_legend(struct scene *sc, struct vec2 top_left, const struct plot_series *series,
+                 size_t n, bool horizontal)
+{
+    double x = top_left.x, y = top_left.y - 2;
+    for (size_t k = 0; k < n; k++) {
+        if (!series[k].label)
+            continue;
+        scene_line(sc, series[k].style, series[k].role, (struct vec2){x, y},
+                   (struct vec2){x + 9, y});
+        struct scene_item *it =
+            scene_text(sc, ROLE_TEXT, (struct vec2){x + 10.5, y}, series[k].label, SCENE_ANCHOR_E);
+        if (it)
+            it->text_size = LABEL_PT;
+        if (horizontal) {
+            char plain[256];
+            size_t len = scene_markup_plain(series[k].label, true, plain, sizeof plain);
+            x += 16 + 1.7 * (double)(len < 80 ? len : 80);
+        } else {
+            y -= 4.5;
+        }
+    }
+}

@@ -1,0 +1,50 @@
+/* plot.h - a small plot builder: axes with ticks at nice numbers, axis labels,
+ * several series and a legend, drawn as scene items (figures/scene.h), so that
+ * a plot goes to PNG/SVG/PDF and to the terminal like any figure.
+ *
+ * Data are in the user's units; the axes map [x0, x1] x [y0, y1] onto a box of
+ * w x h mm whose lower-left corner is `origin` (page mm, y up).  Ranges are
+ * found from the data (padded to nice tick values) unless given.
+ */
+#ifndef ROLLAB_PLOT_H
+#define ROLLAB_PLOT_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "scene.h"
+#include "status.h"
+
+struct plot_series {
+    const double *x, *y; /* n points; non-finite y values break the line */
+    size_t n;
+    const char *label;   /* legend markup, or NULL */
+    enum scene_role role;   /* ROLE_PLOT_1..4: the colour */
+    enum scene_style style; /* SCENE_THICK solid, SCENE_HIDDEN dashed, ... */
+};
+
+struct plot_spec {
+    const char *xlabel, *ylabel; /* markup with units, e.g. "<i>t</i> (s)" */
+    const struct plot_series *series;
+    size_t nseries;
+    bool fixed_x, fixed_y;       /* use x0..x1 / y0..y1 as given */
+    double x0, x1, y0, y1;
+    bool zero_line;              /* a thin line at y = 0 when it is inside */
+    bool x_tick_labels;          /* false: ticks without numbers (stacked plots) */
+};
+
+/* A nice tick step (1, 2 or 5 times a power of ten) giving about `target`
+ * intervals over [lo, hi]. */
+double plot_nice_step(double lo, double hi, int target);
+
+/* Draw the axes box with ticks, numbers, labels and the series. RB_EINVAL when
+ * a series has no finite point or the box is empty. */
+enum rb_status plot_draw(struct scene *sc, struct vec2 origin, double w, double h,
+                         const struct plot_spec *spec);
+
+/* A legend: one row per series with a short sample of its line, from top_left
+ * downwards (or in one row when horizontal). */
+void plot_legend(struct scene *sc, struct vec2 top_left, const struct plot_series *series,
+                 size_t n, bool horizontal);
+
+#endif

@@ -1,0 +1,873 @@
+#include "render_cairo.h"
+
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+#include <cairo.h>
+#include <errno.h>
+#include <math.h>
+#include <pango/pangocairo.h>
+#include <stdbool.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include "outfile.h"
+#include "png_meta.h"
+
+/* --- the textbook look, in millimetres -------------------------------------- */
+
+#define W_THICK 0.5
+#define W_THIN 0.25
+#define W_HATCH 0.18
+#define HATCH_STEP 2.2   /* distance between hatch lines along the ground line */
+#define ARROW_LEN 2.4    /* filled arrowheads of thin lines */
+#define ARROW_HALF 0.7
+#define ARROW_LEN_THICK 3.0
+#define ARROW_HALF_THICK 0.95
+#define DOT_R 0.6        /* point markers */
+#define LABEL_GAP 1.0    /* from a marker or tip to its label */
+#define EXT_GAP 1.0      /* dimension extension lines: gap at the object, overshoot */
+#define EXT_OVER 1.5
+#define HALO 0.9         /* white margin stroked round text, line width */
+#define PT_MM (25.4 / 72.0)
+
+/* The PDF creation date: fixed, so that reruns give the same bytes. */
+#define PDF_DATE "2018-01-01T00:00:00Z"
+
+struct rgb {
+    double r, g, b;
+};
+
+static struct rgb stroke_colour(enum scene_role role)
+{
+    switch (role) {
+    case ROLE_REFERENCE: return (struct rgb){0.42, 0.42, 0.42};
+    case ROLE_PLOT_1: return (struct rgb){0.0, 0.25, 0.65};
+    case ROLE_PLOT_2: return (struct rgb){0.75, 0.15, 0.1};
+    case ROLE_PLOT_3: return (struct rgb){0.1, 0.5, 0.15};
+    case ROLE_PLOT_4: return (struct rgb){0.55, 0.3, 0.6};
+    default: return (struct rgb){0, 0, 0};
+    }
+}
+
+static struct rgb fill_colour(enum scene_role role)
+{
+    switch (role) {
+    case ROLE_BODY: return (struct rgb){0.88, 0.88, 0.88};
+    case ROLE_HIGHLIGHT: return (struct rgb){0.68, 0.68, 0.68};
+    case ROLE_WHEEL: return (struct rgb){0.80, 0.80, 0.80};
+    case ROLE_LINK: return (struct rgb){0.55, 0.55, 0.55};
+    case ROLE_REFERENCE: return (struct rgb){0.94, 0.94, 0.94};
+    case ROLE_ROAD: return (struct rgb){0.85, 0.85, 0.85};
+    case ROLE_PLOT_1: case ROLE_PLOT_2: case ROLE_PLOT_3: case ROLE_PLOT_4: {
+        struct rgb c = stroke_colour(role);
+        return (struct rgb){0.7 + 0.3 * c.r, 0.7 + 0.3 * c.g, 0.7 + 0.3 * c.b};
+    }
+    default: return (struct rgb){0, 0, 0};
+    }
+}
+
+/* --- drawing context ---------------------------------------------------------- */
+
+struct page {
+    cairo_t *cr;
+    PangoContext *pctx;
+    PangoFontDescription *font;
+    const struct scene *sc;
+    double h;          /* page height, mm: y flips about it */
+};
+
+static double X(double x)
+{
+    return x;
+}
+
+static double Y(const struct page *pg, double y)
+{
+    return pg->h - y;
+}
+
+static void set_colour(cairo_t *cr, struct rgb c)
+{
+    cairo_set_source_rgb(cr, c.r, c.g, c.b);
+}
+
+static void set_style(const struct page *pg, enum scene_style st, enum scene_role role)
+{
+    cairo_t *cr = pg->cr;
+    static const double hidden[] = {2.0, 1.2};
+    static const double centre[] = {6.0, 1.2, 0.6, 1.2};
+    cairo_set_line_width(cr, st == SCENE_THICK ? W_THICK : W_THIN);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    switch (st) {
+    case SCENE_HIDDEN:
+        cairo_set_dash(cr, hidden, 2, 0);
+        cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+        break;
+    case SCENE_CENTRE:
+        cairo_set_dash(cr, centre, 4, 0);
+        cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+        break;
+    default:
+        cairo_set_dash(cr, NULL, 0, 0);
+        cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+        break;
+    }
+    set_colour(cr, stroke_colour(role));
+}
+
+static void path_pts(const struct page *pg, const struct vec2 *p, size_t n, bool close)
+{
+    cairo_new_path(pg->cr);
+    for (size_t i = 0; i < n; i++)
+        cairo_line_to(pg->cr, X(p[i].x), Y(pg, p[i].y));
+    if (close)
+        cairo_close_path(pg->cr);
+}
+
+/* A filled arrowhead with its tip at `tip`, pointing along unit (ux, uy), page y up. */
+static void arrowhead(const struct page *pg, struct vec2 tip, double ux, double uy, bool thick,
+                      enum scene_role role)
+{
+    double len = thick ? ARROW_LEN_THICK : ARROW_LEN, half = thick ? ARROW_HALF_THICK : ARROW_HALF;
+    double bx = tip.x - len * ux, by = tip.y - len * uy;
+    cairo_t *cr = pg->cr;
+    cairo_new_path(cr);
+    cairo_move_to(cr, X(tip.x), Y(pg, tip.y));
+    cairo_line_to(cr, X(bx - half * uy), Y(pg, by + half * ux));
+    cairo_line_to(cr, X(bx + half * uy), Y(pg, by - half * ux));
+    cairo_close_path(cr);
+    set_colour(cr, stroke_colour(role));
+    cairo_fill(cr);
+}
+
+/* --- text --------------------------------------------------------------------- */
+
+/* <sub> and <sup> as explicit spans: pango's own font_scale for them ignores the
+ * context's resolution and would come out at screen size in a millimetre space. */
+static char *expand_scripts(const char *markup, double size_pt)
+{
+    char sub[96], sup[96];
+    double em = size_pt * PT_MM * PANGO_SCALE; /* the em in Pango units of user space */
+    snprintf(sub, sizeof sub, "<span size=\"%d\" rise=\"%d\">",
+             (int)lround(0.7 * size_pt * PANGO_SCALE), (int)lround(-0.2 * em));
+    snprintf(sup, sizeof sup, "<span size=\"%d\" rise=\"%d\">",
+             (int)lround(0.7 * size_pt * PANGO_SCALE), (int)lround(0.38 * em));
+    size_t cap = strlen(markup) * 8 + 1, len = 0;
+    char *out = malloc(cap);
+    if (!out)
+        return NULL;
+    for (const char *p = markup; *p;) {
+        const char *rep = NULL;
+        size_t skip = 0;
+        if (strncmp(p, "<sub>", 5) == 0)
+            rep = sub, skip = 5;
+        else if (strncmp(p, "<sup>", 5) == 0)
+            rep = sup, skip = 5;
+        else if (strncmp(p, "</sub>", 6) == 0 || strncmp(p, "</sup>", 6) == 0)
+            rep = "</span>", skip = 6;
+        size_t n = rep ? strlen(rep) : 1;
+        if (len + n + 1 > cap) {
+            cap = (len + n + 1) * 2;
+            char *q = realloc(out, cap);
+            if (!q) {
+                free(out);
+                return NULL;
+            }
+            out = q;
+        }
+        if (rep) {
+            memcpy(out + len, rep, n);
+            p += skip;
+        } else {
+            out[len] = *p++;
+        }
+        len += n;
+    }
+    out[len] = '\0';
+    return out;
+}
+
+static PangoLayout *make_layout(const struct page *pg, const char *markup, double size_pt)
+{
+    /* sizes in points: the context's resolution makes a point PT_MM user units (mm) */
+    pango_font_description_set_size(pg->font, (gint)lround(size_pt * PANGO_SCALE));
+    pango_context_set_font_description(pg->pctx, pg->font);
+    PangoLayout *lay = pango_layout_new(pg->pctx);
+    pango_layout_set_font_description(lay, pg->font);
+    pango_layout_set_alignment(lay, PANGO_ALIGN_CENTER);
+    /* invalid markup would make pango warn on stderr: check it first, show it plain */
+    char *expanded = expand_scripts(markup, size_pt);
+    const char *m = expanded ? expanded : markup;
+    if (pango_parse_markup(m, -1, 0, NULL, NULL, NULL, NULL))
+        pango_layout_set_markup(lay, m, -1);
+    else
+        pango_layout_set_text(lay, markup, -1);
+    free(expanded);
+    return lay;
+}
+
+static double text_size(const struct page *pg, const struct scene_item *it)
+{
+    if (it->text_size > 0)
+        return it->text_size;
+    return pg->sc->text_size > 0 ? pg->sc->text_size : 10;
+}
+
+/* Logical size of a text in mm. */
+static void text_extent(PangoLayout *lay, double *w, double *h)
+{
+    PangoRectangle lr;
+    pango_layout_get_extents(lay, NULL, &lr);
+    *w = (double)lr.width / PANGO_SCALE;
+    *h = (double)lr.height / PANGO_SCALE;
+}
+
+/* Unit direction from a point to where its text goes, for an anchor. */
+static void anchor_dir(enum scene_anchor a, double *dx, double *dy)
+{
+    static const double d[9][2] = {{0, 0},  {0, 1},  {1, 1},   {1, 0}, {1, -1},
+                                   {0, -1}, {-1, -1}, {-1, 0}, {-1, 1}};
+    *dx = d[a][0];
+    *dy = d[a][1];
+}
+
+/* Draw text so that its box sits beside p in direction (dx, dy) (page, y up) at
+ * distance gap; (0, 0) centres it on p.  A white halo keeps crossing lines off. */
+static void draw_text_dir(const struct page *pg, struct vec2 p, double dx, double dy, double gap,
+                          const char *markup, double size_pt, enum scene_role role)
+{
+    if (!markup || !markup[0])
+        return;
+    PangoLayout *lay = make_layout(pg, markup, size_pt);
+    double w, h;
+    text_extent(lay, &w, &h);
+    /* box centre: beyond the point by gap plus the half-extent along the direction;
+     * diagonal anchors use the box corner (the "NE" text's lower-left corner) */
+    double sx = dx > 0.3 ? 1 : dx < -0.3 ? -1 : 0, sy = dy > 0.3 ? 1 : dy < -0.3 ? -1 : 0;
+    double cx = p.x, cy = p.y;
+    if (sx || sy) {
+        double n = hypot(sx, sy);
+        cx += sx * (gap / n + w / 2);
+        cy += sy * (gap / n + h / 2 * 0.8); /* logical boxes carry some leading */
+    }
+    double x0 = X(cx) - w / 2, y0 = Y(pg, cy) - h / 2;
+    cairo_t *cr = pg->cr;
+    cairo_move_to(cr, x0, y0);
+    pango_cairo_layout_path(cr, lay);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_set_line_width(cr, HALO);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    cairo_set_dash(cr, NULL, 0, 0);
+    cairo_stroke(cr);
+    cairo_move_to(cr, x0, y0);
+    set_colour(cr, stroke_colour(role == ROLE_REFERENCE ? ROLE_REFERENCE : role));
+    pango_cairo_show_layout(cr, lay);
+    g_object_unref(lay);
+}
+
+static void draw_text(const struct page *pg, struct vec2 p, enum scene_anchor a, double gap,
+                      const char *markup, double size_pt, enum scene_role role)
+{
+    double dx, dy;
+    anchor_dir(a, &dx, &dy);
+    draw_text_dir(pg, p, dx, dy, gap, markup, size_pt, role);
+}
+
+/* Text role colours: plot labels keep their series colour; everything else black. */
+static enum scene_role text_role(enum scene_role r)
+{
+    return (r >= ROLE_PLOT_1 && r <= ROLE_PLOT_4) || r == ROLE_REFERENCE ? r : ROLE_TEXT;
+}
+
+/* --- items -------------------------------------------------------------------- */
+
+static void draw_road(const struct page *pg, const struct scene_item *it, const struct vec2 *p)
+{
+    cairo_t *cr = pg->cr;
+    double dx = p[1].x - p[0].x, dy = p[1].y - p[0].y, len = hypot(dx, dy);
+    if (len <= 0)
+        return;
+    double ux = dx / len, uy = dy / len, nx = uy, ny = -ux; /* n: to the right */
+    double depth = it->r > 0 ? it->r : 2.5;
+    /* 45-degree hatching clipped to the strip [0, len] x [0, depth] */
+    set_style(pg, SCENE_THIN, ROLE_ROAD);
+    cairo_set_line_width(cr, W_HATCH);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+    cairo_new_path(cr);
+    for (double s = HATCH_STEP / 2; s < len + depth; s += HATCH_STEP) {
+        double t0 = s > len ? (s - len) / depth : 0, t1 = s < depth ? s / depth : 1;
+        if (t1 <= t0)
+            continue;
+        double ax = p[0].x + s * ux + t0 * depth * (nx - ux), ay = p[0].y + s * uy + t0 * depth * (ny - uy);
+        double bx = p[0].x + s * ux + t1 * depth * (nx - ux), by = p[0].y + s * uy + t1 * depth * (ny - uy);
+        cairo_move_to(cr, X(ax), Y(pg, ay));
+        cairo_line_to(cr, X(bx), Y(pg, by));
+    }
+    cairo_stroke(cr);
+    set_style(pg, SCENE_THICK, ROLE_ROAD);
+    path_pts(pg, p, 2, false);
+    cairo_stroke(cr);
+}
+
+static void draw_dimension(const struct page *pg, const struct scene_item *it,
+                           const struct vec2 *p)
+{
+    cairo_t *cr = pg->cr;
+    double dx = p[1].x - p[0].x, dy = p[1].y - p[0].y, len = hypot(dx, dy);
+    if (len <= 0)
+        return;
+    double ux = dx / len, uy = dy / len, lx = -uy, ly = ux; /* l: to the left */
+    double off = it->r, sg = off >= 0 ? 1 : -1;
+    struct vec2 a = {p[0].x + off * lx, p[0].y + off * ly};
+    struct vec2 b = {p[1].x + off * lx, p[1].y + off * ly};
+    set_style(pg, SCENE_THIN, ROLE_DIMENSION);
+    cairo_new_path(cr);
+    if (fabs(off) > EXT_GAP) {
+        for (int k = 0; k < 2; k++) {
+            cairo_move_to(cr, X(p[k].x + sg * EXT_GAP * lx), Y(pg, p[k].y + sg * EXT_GAP * ly));
+            cairo_line_to(cr, X(p[k].x + (off + sg * EXT_OVER) * lx),
+                          Y(pg, p[k].y + (off + sg * EXT_OVER) * ly));
+        }
+    }
+    bool inside = len >= 2.5 * ARROW_LEN;
+    double ext = inside ? 0 : ARROW_LEN + 2.0;
+    cairo_move_to(cr, X(a.x - ext * ux), Y(pg, a.y - ext * uy));
+    cairo_line_to(cr, X(b.x + ext * ux), Y(pg, b.y + ext * uy));
+    cairo_stroke(cr);
+    double s = inside ? 1 : -1;
+    arrowhead(pg, a, -s * ux, -s * uy, false, ROLE_DIMENSION);
+    arrowhead(pg, b, s * ux, s * uy, false, ROLE_DIMENSION);
+    struct vec2 m = {(a.x + b.x) / 2, (a.y + b.y) / 2};
+    draw_text_dir(pg, m, sg * lx, sg * ly, 0.8, it->text, text_size(pg, it), ROLE_TEXT);
+}
+
+static void draw_angle(const struct page *pg, const struct scene_item *it, const struct vec2 *p)
+{
+    cairo_t *cr = pg->cr;
+    struct vec2 c = p[0];
+    double r = it->r, a0 = it->a0, a1 = it->a1;
+    set_style(pg, it->style, it->role == ROLE_DEFAULT ? ROLE_DIMENSION : it->role);
+    cairo_new_path(cr);
+    /* y flips, so counter-clockwise on the page is arc_negative in cairo */
+    if (a1 >= a0)
+        cairo_arc_negative(cr, X(c.x), Y(pg, c.y), r, -a0, -a1);
+    else
+        cairo_arc(cr, X(c.x), Y(pg, c.y), r, -a0, -a1);
+    cairo_stroke(cr);
+    double sg = a1 >= a0 ? 1 : -1;
+    if (it->arrow && r > 0 && fabs(a1 - a0) * r > 0.8 * ARROW_LEN) {
+        struct vec2 tip = {c.x + r * cos(a1), c.y + r * sin(a1)};
+        double back = a1 - sg * ARROW_LEN / r;
+        struct vec2 bp = {c.x + r * cos(back), c.y + r * sin(back)};
+        double ux = tip.x - bp.x, uy = tip.y - bp.y, n = hypot(ux, uy);
+        if (n > 0)
+            arrowhead(pg, tip, ux / n, uy / n, false, it->role);
+    }
+    double am = (a0 + a1) / 2;
+    struct vec2 m = {c.x + r * cos(am), c.y + r * sin(am)};
+    draw_text_dir(pg, m, cos(am), sin(am), LABEL_GAP, it->text, text_size(pg, it),
+                  text_role(it->role));
+}
+
+static void draw_arrow(const struct page *pg, const struct scene_item *it, const struct vec2 *p)
+{
+    cairo_t *cr = pg->cr;
+    double dx = p[1].x - p[0].x, dy = p[1].y - p[0].y, len = hypot(dx, dy);
+    if (len <= 0)
+        return;
+    double ux = dx / len, uy = dy / len;
+    bool thick = it->style == SCENE_THICK;
+    double hl = thick ? ARROW_LEN_THICK : ARROW_LEN;
+    if (len > hl) { /* the shaft stops inside the head so no line pokes through the tip */
+        set_style(pg, it->style, it->role);
+        cairo_new_path(cr);
+        cairo_move_to(cr, X(p[0].x), Y(pg, p[0].y));
+        cairo_line_to(cr, X(p[1].x - 0.6 * hl * ux), Y(pg, p[1].y - 0.6 * hl * uy));
+        cairo_stroke(cr);
+    }
+    arrowhead(pg, p[1], ux, uy, thick, it->role);
+    if (it->text) {
+        if (it->anchor == SCENE_ANCHOR_C) /* centred on the head is never wanted */
+            draw_text_dir(pg, p[1], ux, uy, LABEL_GAP, it->text, text_size(pg, it),
+                          text_role(it->role));
+        else
+            draw_text(pg, p[1], it->anchor, LABEL_GAP, it->text, text_size(pg, it),
+                      text_role(it->role));
+    }
+}
+
+static void draw_item(const struct page *pg, const struct scene_item *it)
+{
+    cairo_t *cr = pg->cr;
+    const struct vec2 *p = scene_item_pts(pg->sc, it);
+    switch (it->kind) {
+    case SCENE_POLYLINE:
+        if (it->npts < 2)
+            return;
+        set_style(pg, it->style, it->role);
+        path_pts(pg, p, it->npts, false);
+        cairo_stroke(cr);
+        break;
+    case SCENE_POLYGON:
+        if (it->npts < 2)
+            return;
+        path_pts(pg, p, it->npts, true);
+        if (it->filled) {
+            set_colour(cr, fill_colour(it->role));
+            cairo_fill_preserve(cr);
+        }
+        set_style(pg, it->style, it->role);
+        cairo_stroke(cr);
+        break;
+    case SCENE_CIRCLE:
+    case SCENE_ARC:
+        if (it->npts < 1 || !(it->r > 0))
+            return;
+        cairo_new_path(cr);
+        if (it->kind == SCENE_CIRCLE) {
+            cairo_arc(cr, X(p[0].x), Y(pg, p[0].y), it->r, 0, 2 * M_PI);
+            cairo_close_path(cr);
+            if (it->filled) {
+                set_colour(cr, fill_colour(it->role));
+                cairo_fill_preserve(cr);
+            }
+        } else if (it->a1 >= it->a0) {
+            cairo_arc_negative(cr, X(p[0].x), Y(pg, p[0].y), it->r, -it->a0, -it->a1);
+        } else {
+            cairo_arc(cr, X(p[0].x), Y(pg, p[0].y), it->r, -it->a0, -it->a1);
+        }
+        set_style(pg, it->style, it->role);
+        cairo_stroke(cr);
+        break;
+    case SCENE_ROAD:
+        if (it->npts >= 2)
+            draw_road(pg, it, p);
+        break;
+    case SCENE_DIMENSION:
+        if (it->npts >= 2)
+            draw_dimension(pg, it, p);
+        break;
+    case SCENE_POINT: {
+        if (it->npts < 1)
+            return;
+        cairo_new_path(cr);
+        cairo_arc(cr, X(p[0].x), Y(pg, p[0].y), it->filled ? DOT_R : DOT_R * 1.2, 0, 2 * M_PI);
+        cairo_close_path(cr);
+        struct rgb c = stroke_colour(it->role);
+        if (it->filled) {
+            set_colour(cr, c);
+            cairo_fill(cr);
+        } else {
+            cairo_set_source_rgb(cr, 1, 1, 1);
+            cairo_fill_preserve(cr);
+            set_style(pg, SCENE_THIN, it->role);
+            cairo_stroke(cr);
+        }
+        draw_text(pg, p[0], it->anchor, LABEL_GAP + DOT_R, it->text, text_size(pg, it),
+                  text_role(it->role));
+        break;
+    }
+    case SCENE_ANGLE:
+        if (it->npts >= 1)
+            draw_angle(pg, it, p);
+        break;
+    case SCENE_ARROW:
+        if (it->npts >= 2)
+            draw_arrow(pg, it, p);
+        break;
+    case SCENE_TEXT:
+        if (it->npts >= 1)
+            draw_text(pg, p[0], it->anchor, 0.4, it->text, text_size(pg, it),
+                      text_role(it->role));
+        break;
+    default:
+        break;
+    }
+}
+
+/* --- fonts -------------------------------------------------------------------- */
+
+const char *render_font_resolve(const char *wanted)
+{
+    if (!wanted)
+        wanted = RENDER_FONT_DEFAULT;
+    PangoFontMap *fm = pango_cairo_font_map_get_default();
+    PangoFontFamily **fams = NULL;
+    int n = 0;
+    pango_font_map_list_families(fm, &fams, &n);
+    bool found = false;
+    for (int i = 0; i < n && !found; i++)
+        found = strcasecmp(pango_font_family_get_name(fams[i]), wanted) == 0;
+    g_free(fams);
+    return found ? wanted : RENDER_FONT_FALLBACK;
+}
+
+/* The default family is looked up once per process: listing families is slow. */
+static const char *default_family(void)
+{
+    static const char *cached;
+    if (!cached)
+        cached = render_font_resolve(RENDER_FONT_DEFAULT);
+    return cached;
+}
+
+static void draw_scene(cairo_t *cr, const struct scene *sc, double scale, const char *family)
+{
+    cairo_save(cr);
+    cairo_scale(cr, scale, scale);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_paint(cr);
+
+    PangoContext *pctx = pango_cairo_create_context(cr);
+    cairo_font_options_t *fo = cairo_font_options_create();
+    cairo_font_options_set_antialias(fo, CAIRO_ANTIALIAS_GRAY);
+    cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
+    cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
+    cairo_font_options_set_subpixel_order(fo, CAIRO_SUBPIXEL_ORDER_DEFAULT);
+    pango_cairo_context_set_font_options(pctx, fo);
+    /* 25.4 "dots per inch" of a millimetre user space: a point is 25.4/72 mm; glyph
+     * positions must not be rounded to whole user units (millimetres) */
+    pango_cairo_context_set_resolution(pctx, 25.4);
+    pango_context_set_round_glyph_positions(pctx, FALSE);
+    cairo_font_options_destroy(fo);
+    pango_cairo_update_context(cr, pctx);
+    PangoFontDescription *font = pango_font_description_new();
+    pango_font_description_set_family(font, family);
+
+    struct page pg = {.cr = cr, .pctx = pctx, .font = font, .sc = sc, .h = sc->height_mm};
+    for (size_t i = 0; i < sc->nitems; i++)
+        draw_item(&pg, &sc->items[i]);
+
+    pango_font_description_free(font);
+    g_object_unref(pctx);
+    cairo_restore(cr);
+}
+
+/* --- formats and files ------------------------------------------------------ */
+
+int render_format_from_name(const char *name)
+{
+    static const char *const names[] = {"png", "svg", "pdf"};
+    for (int i = 0; name && i < RENDER_FORMAT_COUNT; i++)
+        if (strcasecmp(name, names[i]) == 0)
+            return i;
+    return -1;
+}
+
+int render_format_from_path(const char *path)
+{
+    const char *dot = path ? strrchr(path, '.') : NULL;
+    const char *slash = path ? strrchr(path, '/') : NULL;
+    if (!dot || (slash && dot < slash))
+        return -1;
+    return render_format_from_name(dot + 1);
+}
+
+const char *render_format_name(enum render_format f)
+{
+    switch (f) {
+    case RENDER_PNG: return "png";
+    case RENDER_SVG: return "svg";
+    case RENDER_PDF: return "pdf";
+    default: return "?";
+    }
+}
+
+void render_meta_for(const struct fig_def *def, struct fig_meta *out, char *source_buf,
+                     size_t source_size)
+{
+    out->title = def->title;
+    out->description = def->caption;
+    if (def->book_figure)
+        snprintf(source_buf, source_size,
+                 "redrawn after Guiggiani, The Science of Vehicle Dynamics, %s",
+                 def->book_figure);
+    else
+        snprintf(source_buf, source_size,
+                 "computed by rollab from the equations of Guiggiani, The Science of Vehicle "
+                 "Dynamics, Chapter 9");
+    out->source = source_buf;
+}
+
+void render_png_size(const struct scene *sc, double dpi, int *width, int *height)
+{
+    *width = (int)lround(sc->width_mm * dpi / 25.4);
+    *height = (int)lround(sc->height_mm * dpi / 25.4);
+}
+
+/* A growing memory buffer for cairo's stream writers. */
+struct membuf {
+    unsigned char *data;
+    size_t len, cap;
+    bool failed;
+};
+
+static cairo_status_t mem_write(void *closure, const unsigned char *data, unsigned int length)
+{
+    struct membuf *m = closure;
+    if (m->len + length > m->cap) {
+        size_t n = m->cap ? m->cap : 65536;
+        while (n < m->len + length)
+            n *= 2;
+        unsigned char *q = realloc(m->data, n);
+        if (!q) {
+            m->failed = true;
+            return CAIRO_STATUS_WRITE_ERROR;
+        }
+        m->data = q;
+        m->cap = n;
+    }
+    memcpy(m->data + m->len, data, length);
+    m->len += length;
+    return CAIRO_STATUS_SUCCESS;
+}
+
+static bool mem_puts(struct membuf *m, const char *s)
+{
+    return mem_write(m, (const unsigned char *)s, (unsigned int)strlen(s)) ==
+           CAIRO_STATUS_SUCCESS;
+}
+
+static void mem_escaped(struct membuf *m, const char *s)
+{
+    for (; *s; s++) {
+        char c[2] = {*s, 0};
+        mem_puts(m, *s == '<' ? "&lt;" : *s == '>' ? "&gt;" : *s == '&' ? "&amp;"
+                    : *s == '"' ? "&quot;" : c);
+    }
+}
+
+static enum rb_status render_png(const struct scene *sc, const struct fig_meta *meta,
+                                 const char *path, double dpi, const char *family)
+{
+    int w, h;
+    render_png_size(sc, dpi, &w, &h);
+    cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+    if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
+        cairo_surface_destroy(s);
+        return RB_ENOMEM;
+    }
+    cairo_t *cr = cairo_create(s);
+    draw_scene(cr, sc, dpi / 25.4, family);
+    cairo_destroy(cr);
+    cairo_surface_flush(s);
+
+    const unsigned char *px = cairo_image_surface_get_data(s);
+    int stride = cairo_image_surface_get_stride(s);
+    unsigned char *rgb = malloc((size_t)w * (size_t)h * 3);
+    if (!rgb) {
+        cairo_surface_destroy(s);
+        return RB_ENOMEM;
+    }
+    for (int y = 0; y < h; y++) {
+        const uint32_t *row = (const uint32_t *)(px + (size_t)y * (size_t)stride);
+        unsigned char *o = rgb + (size_t)y * (size_t)w * 3;
+        for (int x = 0; x < w; x++) {
+            o[3 * x] = (row[x] >> 16) & 0xff;
+            o[3 * x + 1] = (row[x] >> 8) & 0xff;
+            o[3 * x + 2] = row[x] & 0xff;
+        }
+    }
+    cairo_surface_destroy(s);
+
+    char software[64];
+    snprintf(software, sizeof software, "rollab %s", ROLLAB_VERSION);
+    struct png_meta_text tx[4];
+    size_t n = 0;
+    if (meta && meta->title)
+        tx[n++] = (struct png_meta_text){"Title", meta->title};
+    if (meta && meta->description)
+        tx[n++] = (struct png_meta_text){"Description", meta->description};
+    tx[n++] = (struct png_meta_text){"Software", software};
+    if (meta && meta->source)
+        tx[n++] = (struct png_meta_text){"Source", meta->source};
+
+    struct outfile of;
+    if (outfile_open(&of, path)) {
+        free(rgb);
+        return RB_EIO;
+    }
+    enum rb_status st = png_meta_write(of.fp, rgb, w, h, (size_t)w * 3, dpi, tx, n);
+    free(rgb);
+    if (st) {
+        outfile_abort(&of);
+        return st == RB_ENOMEM ? st : RB_EIO;
+    }
+    return outfile_commit(&of) ? RB_EIO : RB_OK;
+}
+
+/* cairo numbers SVG surfaces from a counter global to the process ("surface6"
+ * for the sixth surface ever made): renumber them by first appearance, so that
+ * the same scene gives the same bytes however many were drawn before. */
+static bool svg_renumber(struct membuf *in, struct membuf *out)
+{
+    enum { MAXIDS = 64 };
+    unsigned long seen[MAXIDS];
+    size_t nseen = 0;
+    const char *tag = "surface";
+    size_t tl = strlen(tag);
+    for (size_t i = 0; i < in->len;) {
+        bool at = i + tl < in->len && i > 0 && (in->data[i - 1] == '"' || in->data[i - 1] == '#') &&
+                  memcmp(in->data + i, tag, tl) == 0 && in->data[i + tl] >= '0' &&
+                  in->data[i + tl] <= '9';
+        if (!at) {
+            if (mem_write(out, in->data + i, 1) != CAIRO_STATUS_SUCCESS)
+                return false;
+            i++;
+            continue;
+        }
+        size_t j = i + tl;
+        unsigned long id = 0;
+        while (j < in->len && in->data[j] >= '0' && in->data[j] <= '9')
+            id = id * 10 + (unsigned long)(in->data[j++] - '0');
+        size_t k = 0;
+        while (k < nseen && seen[k] != id)
+            k++;
+        if (k == nseen && nseen < MAXIDS)
+            seen[nseen++] = id;
+        char buf[32];
+        snprintf(buf, sizeof buf, "%s%zu", tag, k + 1);
+        if (!mem_puts(out, buf))
+            return false;
+        i = j;
+    }
+    return !out->failed;
+}
+
+/* Labels as invisible text, so the SVG can be searched and read by tools. */
+static void svg_labels(struct membuf *m, const struct scene *sc, const struct fig_meta *meta)
+{
+    const double k = 72.0 / 25.4;
+    char buf[512];
+    mem_puts(m, "<g id=\"rollab-labels\" fill-opacity=\"0\" font-family=\"serif\">\n");
+    if (meta && meta->title) {
+        mem_puts(m, "<title>");
+        mem_escaped(m, meta->title);
+        mem_puts(m, "</title>\n");
+    }
+    for (size_t i = 0; i < sc->nitems; i++) {
+        const struct scene_item *it = &sc->items[i];
+        if (!it->text || !it->npts)
+            continue;
+        const struct vec2 *p = scene_item_pts(sc, it);
+        scene_markup_plain(it->text, true, buf, sizeof buf);
+        char pos[96];
+        snprintf(pos, sizeof pos, "<text x=\"%.2f\" y=\"%.2f\" font-size=\"8\">",
+                 p[0].x * k, (sc->height_mm - p[0].y) * k);
+        mem_puts(m, pos);
+        mem_escaped(m, buf);
+        mem_puts(m, "</text>\n");
+    }
+    mem_puts(m, "</g>\n");
+}
+
+static enum rb_status render_vector(const struct scene *sc, const struct fig_meta *meta,
+                                    const char *path, enum render_format format,
+                                    const char *family)
+{
+    const double k = 72.0 / 25.4;
+    struct membuf m = {0};
+    cairo_surface_t *s;
+    if (format == RENDER_SVG) {
+        s = cairo_svg_surface_create_for_stream(mem_write, &m, sc->width_mm * k,
+                                                sc->height_mm * k);
+        cairo_svg_surface_restrict_to_version(s, CAIRO_SVG_VERSION_1_1);
+    } else {
+        s = cairo_pdf_surface_create_for_stream(mem_write, &m, sc->width_mm * k,
+                                                sc->height_mm * k);
+        char creator[64];
+        snprintf(creator, sizeof creator, "rollab %s", ROLLAB_VERSION);
+        cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATE_DATE, PDF_DATE);
+        cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_MOD_DATE, PDF_DATE);
+        cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, creator);
+        if (meta && meta->title)
+            cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_TITLE, meta->title);
+        if (meta && meta->description)
+            cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_SUBJECT, meta->description);
+        if (meta && meta->source)
+            cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_KEYWORDS, meta->source);
+    }
+    if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
+        cairo_surface_destroy(s);
+        free(m.data);
+        return RB_ENOMEM;
+    }
+    cairo_t *cr = cairo_create(s);
+    draw_scene(cr, sc, k, family);
+    cairo_destroy(cr);
+    cairo_surface_finish(s);
+    cairo_status_t cst = cairo_surface_status(s);
+    cairo_surface_destroy(s);
+    if (cst != CAIRO_STATUS_SUCCESS || m.failed) {
+        free(m.data);
+        return RB_ENOMEM;
+    }
+
+    enum rb_status st = RB_OK;
+    if (format == RENDER_SVG) {
+        struct membuf ren = {0};
+        if (!svg_renumber(&m, &ren)) {
+            free(m.data);
+            free(ren.data);
+            return RB_ENOMEM;
+        }
+        free(m.data);
+        m = ren;
+        /* put the label layer just before the closing tag */
+        const char *end = "</svg>";
+        size_t cut = m.len;
+        for (size_t i = m.len >= 6 ? m.len - 6 : 0; i > 0; i--)
+            if (memcmp(m.data + i, end, 6) == 0) {
+                cut = i;
+                break;
+            }
+        struct membuf tail = {0};
+        svg_labels(&tail, sc, meta);
+        mem_puts(&tail, (const char *)"");
+        struct outfile of;
+        if (tail.failed) {
+            st = RB_ENOMEM;
+        } else if (outfile_open(&of, path)) {
+            st = RB_EIO;
+        } else {
+            bool ok = fwrite(m.data, 1, cut, of.fp) == cut &&
+                      fwrite(tail.data, 1, tail.len, of.fp) == tail.len &&
+                      fwrite(m.data + cut, 1, m.len - cut, of.fp) == m.len - cut;
+            if (!ok) {
+                outfile_abort(&of);
+                st = RB_EIO;
+            } else if (outfile_commit(&of)) {
+                st = RB_EIO;
+            }
+        }
+        free(tail.data);
+    } else if (outfile_write(path, m.data, m.len)) {
+        st = RB_EIO;
+    }
+    free(m.data);
+    return st;
+}
+
+enum rb_status render_scene_to_file_opts(const struct scene *sc, const struct fig_meta *meta,
+                                         const char *path, enum render_format format,
+                                         double dpi, const struct render_opts *opts)
+{
+    if (!sc || !path || !(sc->width_mm > 0) || !(sc->height_mm > 0) ||
+        !(dpi >= RENDER_DPI_MIN && dpi <= RENDER_DPI_MAX) || format < 0 ||
+        format >= RENDER_FORMAT_COUNT)
+        return RB_EINVAL;
+    if (!scene_ok(sc))
+        return RB_ENOMEM;
+    const char *family = opts && opts->font_family ? render_font_resolve(opts->font_family)
+                                                   : default_family();
+    if (format == RENDER_PNG)
+        return render_png(sc, meta, path, dpi, family);
+    return render_vector(sc, meta, path, format, family);
+}
+
+enum rb_status render_scene_to_file(const struct scene *sc, const struct fig_meta *meta,
+                                    const char *path, enum render_format format, double dpi)
+{
+    return render_scene_to_file_opts(sc, meta, path, format, dpi, NULL);
+}

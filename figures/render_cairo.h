@@ -1,0 +1,79 @@
+/* render_cairo.h - the page backend: a scene (figures/scene.h) drawn with cairo
+ * and pango into PNG (written with libpng, figures/png_meta.h), SVG or PDF.
+ *
+ * Units: the scene is in millimetres, y up; PNG pixels are mm * dpi / 25.4, SVG
+ * and PDF are in points (72 per inch) whatever the dpi.  Line weights follow the
+ * textbook convention (DESIGN.md): thick 0.5 mm, thin 0.25 mm, hidden dashed,
+ * centre dash-dot, hatching 0.18 mm at 45 degrees every 2.2 mm.
+ *
+ * Text: pango markup in CMU Serif (fonts-cmu); when that family is not installed
+ * the generic "serif" is used.  Font options are fixed (grey antialiasing, no
+ * hinting, no hinted metrics) so the same scene gives the same bytes on one
+ * machine, and the layout does not change with the resolution.
+ *
+ * Files are written atomically (figures/outfile.h).  PDF carries a fixed creation
+ * date, so reruns are byte-identical; SVG carries the labels as invisible text
+ * (searchable) beside cairo's glyph outlines.
+ */
+#ifndef ROLLAB_RENDER_CAIRO_H
+#define ROLLAB_RENDER_CAIRO_H
+
+#include <stddef.h>
+
+#include "registry.h"
+#include "scene.h"
+#include "status.h"
+
+enum render_format {
+    RENDER_PNG = 0,
+    RENDER_SVG,
+    RENDER_PDF,
+    RENDER_FORMAT_COUNT
+};
+
+/* What a file says about itself: PNG text chunks, PDF/SVG title. */
+struct fig_meta {
+    const char *title;       /* PNG Title, PDF Title */
+    const char *description; /* PNG Description: a caption */
+    const char *source;      /* PNG Source: "redrawn after Guiggiani, ..." (may be NULL) */
+};
+
+#define RENDER_DPI_MIN 50
+#define RENDER_DPI_MAX 1200
+#define RENDER_FONT_DEFAULT "CMU Serif"
+#define RENDER_FONT_FALLBACK "serif"
+
+/* "png", "svg", "pdf" (case-insensitive) -> format; -1 otherwise. */
+int render_format_from_name(const char *name);
+/* The format a file name's extension names; -1 when it has none of the three. */
+int render_format_from_path(const char *path);
+/* "png", "svg", "pdf". */
+const char *render_format_name(enum render_format f);
+
+/* The meta data of a registered figure.  source_buf (at least 160 bytes) holds the
+ * Source text that out->source points to. */
+void render_meta_for(const struct fig_def *def, struct fig_meta *out, char *source_buf,
+                     size_t source_size);
+
+/* The family text is set in: `wanted` when fontconfig knows it, else the fallback
+ * "serif".  NULL asks for RENDER_FONT_DEFAULT. */
+const char *render_font_resolve(const char *wanted);
+
+struct render_opts {
+    const char *font_family; /* NULL: RENDER_FONT_DEFAULT (with the fallback) */
+};
+
+/* Draw sc into path as format; dpi (RENDER_DPI_MIN..MAX) sets PNG pixels.
+ * RB_EINVAL for a bad dpi or an empty page, RB_EIO when the file cannot be
+ * written (errno says why; the target is left as it was), RB_ENOMEM. */
+enum rb_status render_scene_to_file(const struct scene *sc, const struct fig_meta *meta,
+                                    const char *path, enum render_format format, double dpi);
+/* The same with options. */
+enum rb_status render_scene_to_file_opts(const struct scene *sc, const struct fig_meta *meta,
+                                         const char *path, enum render_format format,
+                                         double dpi, const struct render_opts *opts);
+
+/* Page size in PNG pixels at dpi (what render_scene_to_file makes). */
+void render_png_size(const struct scene *sc, double dpi, int *width, int *height);
+
+#endif

@@ -1,0 +1,955 @@
+#include "lesson.h"
+
+#include <ctype.h>
+#include <dirent.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "numparse.h"
+
+/* --- light markup ------------------------------------------------------- */
+
+static const struct {
+    const char *name, *utf8, *ascii;
+} symbols[] = {
+    {"alpha", "α", "alpha"},   {"beta", "β", "beta"},     {"gamma", "γ", "gamma"},
+    {"delta", "δ", "delta"},   {"Delta", "Δ", "Delta"},   {"epsilon", "ε", "eps"},
+    {"theta", "θ", "theta"},   {"phi", "φ", "phi"},       {"psi", "ψ", "psi"},
+    {"omega", "ω", "omega"},   {"Omega", "Ω", "Omega"},   {"pi", "π", "pi"},
+    {"deg", "°", " deg"},      {"times", "×", "x"},       {"cdot", "·", "*"},
+    {"approx", "≈", "~"},      {"to", "→", "->"},         {"le", "≤", "<="},
+    {"ge", "≥", ">="},         {"minus", "−", "-"},       {"ne", "≠", "!="},
+    {"parallel", "∥", "||"},   {"perp", "⊥", "_|_"},      {"pm", "±", "+/-"},
+};
+
+struct sink {
+    char *buf;
+    size_t size, len;
+};
+
+static void put(struct sink *s, const char *str, size_t n)
+{
+    for (size_t i = 0; i < n; i++, s->len++)
+        if (s->len + 1 < s->size)
+            s->buf[s->len] = str[i];
+}
+
+static void puts_(struct sink *s, const char *str)
+{
+    put(s, str, strlen(str));
+}
+
+static const char *script_form(char c, bool sup)
+{
+    static const char *const sub_d[10] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};
+    static const char *const sup_d[10] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+    if (c >= '0' && c <= '9')
+        return sup ? sup_d[c - '0'] : sub_d[c - '0'];
+    switch (c) {
+    case '+': return sup ? "⁺" : "₊";
+    case '-': return sup ? "⁻" : "₋";
+    case '(': return sup ? "⁽" : "₍";
+    case ')': return sup ? "⁾" : "₎";
+    case '=': return sup ? "⁼" : "₌";
+    case 'i': return sup ? "ⁱ" : "ᵢ";
+    case 'j': return sup ? NULL : "ⱼ";
+    case 'k': return sup ? NULL : "ₖ";
+    case 'n': return sup ? "ⁿ" : "ₙ";
+    case 'x': return sup ? NULL : "ₓ";
+    case 'y': return NULL;
+    case 'z': return NULL;
+    case 'T': return sup ? "ᵀ" : NULL;
+    default: return NULL;
+    }
+}
+
+/* The symbol named at p (after the backslash); length of the name in *n. */
+static int find_symbol(const char *p, size_t *n)
+{
+    size_t len = 0;
+    while (isalpha((unsigned char)p[len]))
+        len++;
+    *n = len;
+    for (size_t i = 0; i < sizeof symbols / sizeof symbols[0]; i++)
+        if (strlen(symbols[i].name) == len && strncmp(symbols[i].name, p, len) == 0)
+            return (int)i;
+    return -1;
+}
+
+/* Render one script group (the text after _ or ^): a single character or {...}.
+ * Returns the number of source bytes used. */
+static size_t script(struct sink *s, const char *p, bool sup, bool unicode)
+{
+    const char *start = p, *end;
+    if (*p == '{') {
+        start = p + 1;
+        end = strchr(start, '}');
+        if (!end)
+            end = start + strlen(start);
+    } else {
+        end = p + 1;
+        if ((unsigned char)*p >= 0x80) /* one whole UTF-8 character */
+            while ((unsigned char)*end >= 0x80 && (unsigned char)*end < 0xC0)
+                end++;
+    }
+    /* Unicode only when every character has a script form, so "S_{ab}" does
+     * not come out half raised. */
+    bool all = unicode;
+    for (const char *q = start; q < end && all; q++)
+        all = script_form(*q, sup) != NULL;
+    if (all) {
+        for (const char *q = start; q < end; q++)
+            puts_(s, script_form(*q, sup));
+    } else {
+        if (sup)
+            puts_(s, "^");
+        else if (!unicode && end - start > 1)
+            puts_(s, "_");
+        for (const char *q = start; q < end; q++) {
+            if (*q == '\\') {
+                size_t n;
+                int k = find_symbol(q + 1, &n);
+                if (k >= 0) {
+                    puts_(s, unicode ? symbols[k].utf8 : symbols[k].ascii);
+                    q += n;
+                    continue;
+                }
+            }
+            put(s, q, 1);
+        }
+    }
+    return (size_t)(end - p) + (*p == '{' && *end == '}');
+}
+
+size_t lesson_markup(const char *src, bool unicode, char *buf, size_t size)
+{
+    struct sink s = {buf, size, 0};
+    bool emph = false;
+    for (const char *p = src ? src : ""; *p;) {
+        if (*p == '\\') {
+            if (p[1] == '\\' || p[1] == '*' || p[1] == '_' || p[1] == '^' || p[1] == '{' ||
+                p[1] == '}') {
+                put(&s, p + 1, 1);
+                p += 2;
+                continue;
+            }
+            if (strncmp(p + 1, "dot{", 4) == 0 || strncmp(p + 1, "ddot{", 5) == 0) {
+                bool two = p[1] == 'd' && p[2] == 'd';
+                const char *in = p + (two ? 6 : 5), *end = strchr(in, '}');
+                if (!end)
+                    end = in + strlen(in);
+                char inner[64];
+                size_t n = (size_t)(end - in) < sizeof inner - 1 ? (size_t)(end - in)
+                                                                 : sizeof inner - 1;
+                memcpy(inner, in, n);
+                inner[n] = '\0';
+                char tmp[128];
+                lesson_markup(inner, unicode, tmp, sizeof tmp);
+                puts_(&s, tmp);
+                if (unicode)
+                    puts_(&s, two ? "\xcc\x88" : "\xcc\x87"); /* combining diaeresis / dot */
+                else
+                    puts_(&s, two ? "''" : "'");
+                p = *end ? end + 1 : end;
+                continue;
+            }
+            size_t n;
+            int k = find_symbol(p + 1, &n);
+            if (k >= 0) {
+                puts_(&s, unicode ? symbols[k].utf8 : symbols[k].ascii);
+                p += 1 + n;
+                /* "\phi{}" lets a letter follow a symbol */
+                if (p[0] == '{' && p[1] == '}')
+                    p += 2;
+                continue;
+            }
+            put(&s, p++, 1);
+            continue;
+        }
+        if (*p == '*') {
+            char c = emph ? LESSON_EMPH_OFF : LESSON_EMPH_ON;
+            put(&s, &c, 1);
+            emph = !emph;
+            p++;
+            continue;
+        }
+        if ((*p == '_' || *p == '^') && p[1] && p[1] != ' ') {
+            p += 1 + script(&s, p + 1, *p == '^', unicode);
+            continue;
+        }
+        if (!unicode && (unsigned char)*p >= 0x80) {
+            /* UTF-8 written straight into the file: spell the ones we know */
+            bool done = false;
+            for (size_t i = 0; i < sizeof symbols / sizeof symbols[0] && !done; i++) {
+                size_t n = strlen(symbols[i].utf8);
+                if (strncmp(p, symbols[i].utf8, n) == 0) {
+                    puts_(&s, symbols[i].ascii);
+                    p += n;
+                    done = true;
+                }
+            }
+            if (!done) {
+                puts_(&s, "?");
+                p++;
+                while ((unsigned char)*p >= 0x80 && (unsigned char)*p < 0xC0)
+                    p++;
+            }
+            continue;
+        }
+        put(&s, p++, 1);
+    }
+    if (emph) {
+        char c = LESSON_EMPH_OFF;
+        put(&s, &c, 1);
+    }
+    if (size)
+        buf[s.len < size ? s.len : size - 1] = '\0';
+    return s.len;
+}
+
+const char *lesson_markup_check(const char *src)
+{
+    int stars = 0;
+    for (const char *p = src; *p; p++) {
+        if (*p == '\\') {
+            if (strchr("\\*_^{}", p[1]) && p[1]) {
+                p++;
+                continue;
+            }
+            if (strncmp(p + 1, "dot{", 4) == 0 || strncmp(p + 1, "ddot{", 5) == 0) {
+                const char *e = strchr(p, '}');
+                if (!e)
+                    return "\\dot{ without its closing }";
+                continue;
+            }
+            size_t n;
+            if (find_symbol(p + 1, &n) < 0)
+                return n ? "unknown symbol after \\ (see lessons/README.md)"
+                         : "a lone \\ (write \\\\ for a backslash)";
+            p += n;
+            continue;
+        }
+        if (*p == '*')
+            stars++;
+        if ((*p == '_' || *p == '^') && p[1] == '{' && !strchr(p, '}'))
+            return "a { without its closing }";
+    }
+    if (stars % 2)
+        return "an odd number of * (emphasis is *like this*; write \\* for a star)";
+    return NULL;
+}
+
+/* --- answers -------------------------------------------------------------- */
+
+static bool is_angle_unit(const char *u)
+{
+    return strcmp(u, "deg") == 0 || strcmp(u, "rad") == 0;
+}
+
+enum lesson_verdict lesson_check_number(const struct lesson_question *q, const char *typed,
+                                        double *value)
+{
+    double v;
+    enum numparse_unit unit;
+    char text[128];
+    snprintf(text, sizeof text, "%s", typed ? typed : "");
+    /* people type the question's own unit too ("3 deg/s", "12 %") */
+    size_t ul = strlen(q->unit), tl = strlen(text);
+    while (tl && text[tl - 1] == ' ')
+        text[--tl] = '\0';
+    if (ul && !is_angle_unit(q->unit) && tl > ul && strcmp(text + tl - ul, q->unit) == 0)
+        text[tl - ul] = '\0';
+    if (numparse_answer(text, &v, &unit) != RB_OK)
+        return LESSON_UNREADABLE;
+    if (unit == NUMPARSE_UNIT_DEG || unit == NUMPARSE_UNIT_RAD) {
+        if (!is_angle_unit(q->unit))
+            return LESSON_BAD_UNIT;
+        if (unit == NUMPARSE_UNIT_RAD && strcmp(q->unit, "deg") == 0)
+            v *= 180.0 / M_PI;
+        else if (unit == NUMPARSE_UNIT_DEG && strcmp(q->unit, "rad") == 0)
+            v *= M_PI / 180.0;
+    } else if (unit != NUMPARSE_UNIT_NONE) {
+        return LESSON_BAD_UNIT;
+    }
+    if (value)
+        *value = v;
+    return fabs(v - q->answer) <= q->tolerance ? LESSON_RIGHT : LESSON_WRONG;
+}
+
+/* --- the parser ------------------------------------------------------------ */
+
+struct parser {
+    const char *file;
+    int line;
+    char *err;
+    size_t err_size;
+    struct lesson *l;
+    struct lesson_step *step;   /* the step being read, or NULL before the first */
+    char **text_target;         /* where indented lines go */
+    bool have_question_answer;
+    bool step_has_scene;
+    bool step_has_controls;     /* an adjust or readout line in this step */
+};
+
+static enum rb_status fail(struct parser *ps, int line, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+static enum rb_status fail(struct parser *ps, int line, const char *fmt, ...)
+{
+    int n = snprintf(ps->err, ps->err_size, "%s:%d: ", ps->file, line);
+    if (n >= 0 && (size_t)n < ps->err_size) {
+        va_list ap;
+        va_start(ap, fmt);
+        vsnprintf(ps->err + n, ps->err_size - (size_t)n, fmt, ap);
+        va_end(ap);
+    }
+    return RB_EPARSE;
+}
+
+/* Append a text line (one paragraph per blank-line-separated run). */
+static enum rb_status append_text(char **dst, const char *line, bool blank)
+{
+    size_t old = *dst ? strlen(*dst) : 0, add = strlen(line);
+    char *p = realloc(*dst, old + add + 3);
+    if (!p)
+        return RB_ENOMEM;
+    *dst = p;
+    p[old] = '\0';
+    if (blank) {
+        if (old && !(old >= 2 && p[old - 1] == '\n' && p[old - 2] == '\n'))
+            strcat(p, "\n\n");
+        return RB_OK;
+    }
+    if (old && p[old - 1] != '\n')
+        strcat(p, " ");
+    strcat(p, line);
+    return RB_OK;
+}
+
+/* Split "word rest": returns word (NUL-terminated in place), *rest after blanks. */
+static char *split_word(char *s, char **rest)
+{
+    while (*s == ' ' || *s == '\t')
+        s++;
+    char *w = s;
+    while (*s && *s != ' ' && *s != '\t')
+        s++;
+    if (*s)
+        *s++ = '\0';
+    while (*s == ' ' || *s == '\t')
+        s++;
+    *rest = s;
+    return w;
+}
+
+static bool read_number(const char *w, double *out)
+{
+    return numparse_answer(w, out, NULL) == RB_OK;
+}
+
+static const char reserved_keys[] = "npqQhjkl?-+=0123456789 ";
+
+static enum rb_status do_scene(struct parser *ps, char *rest)
+{
+    struct lesson_step *st = ps->step;
+    char *id = split_word(rest, &rest);
+    if (!*id)
+        return fail(ps, ps->line, "scene needs an ID (see 'rollab figures --list')");
+    const struct fig_def *def = fig_find(id);
+    if (!def)
+        return fail(ps, ps->line, "no scene '%s' (see 'rollab figures --list')", id);
+    if (ps->step_has_scene)
+        return fail(ps, ps->line, "a step shows one scene; this one already has one");
+    st->scene = def;
+    fig_defaults(def, st->values);
+    st->nadjust = 0;
+    st->nreadouts = 0;
+    ps->step_has_scene = true;
+    while (*rest) {
+        char *kv = split_word(rest, &rest);
+        char *eq = strchr(kv, '=');
+        if (!eq)
+            return fail(ps, ps->line, "'%s' should be KEY=VALUE", kv);
+        *eq = '\0';
+        char why[256];
+        if (fig_set(def, st->values, kv, eq + 1, why, sizeof why) != RB_OK)
+            return fail(ps, ps->line, "%s", why);
+    }
+    return RB_OK;
+}
+
+static enum rb_status do_adjust(struct parser *ps, char *rest)
+{
+    struct lesson_step *st = ps->step;
+    if (!ps->step_has_scene)
+        return fail(ps, ps->line, "adjust comes after the step's scene line");
+    if (st->nadjust >= LESSON_MAX_ADJUST)
+        return fail(ps, ps->line, "at most %d adjust lines per step", LESSON_MAX_ADJUST);
+    char *key = split_word(rest, &rest);
+    int k = fig_param_index(st->scene, key);
+    if (k < 0)
+        return fail(ps, ps->line, "scene '%s' has no parameter '%s'", st->scene->id, key);
+    const struct fig_param_spec *sp = &st->scene->params[k];
+    if (sp->kind != FIGP_NUMBER)
+        return fail(ps, ps->line, "'%s' is a choice, not a number to adjust", key);
+    struct lesson_adjust a = {.param = k, .min = sp->min, .max = sp->max, .step = sp->step};
+    char *w[3];
+    for (int i = 0; i < 3; i++)
+        w[i] = split_word(rest, &rest);
+    if (*w[0]) {
+        if (!*w[1] || !*w[2])
+            return fail(ps, ps->line, "adjust KEY MIN MAX STEP [keys XY]: missing numbers");
+        if (!read_number(w[0], &a.min) || !read_number(w[1], &a.max) ||
+            !read_number(w[2], &a.step))
+            return fail(ps, ps->line, "adjust %s: MIN MAX STEP must be numbers", key);
+    }
+    if (!(a.min < a.max))
+        return fail(ps, ps->line, "empty range for %s: %g is not below %g", key, a.min, a.max);
+    if (a.min < sp->min || a.max > sp->max)
+        return fail(ps, ps->line, "range of %s must lie within %g to %g %s", key, sp->min,
+                    sp->max, sp->unit);
+    if (!(a.step > 0) || a.step > a.max - a.min)
+        return fail(ps, ps->line, "step of %s must be positive and fit the range", key);
+    if (st->values[k] < a.min || st->values[k] > a.max)
+        return fail(ps, ps->line, "%s = %g is outside its range %g to %g", key, st->values[k],
+                    a.min, a.max);
+    if (*rest) {
+        char *kw = split_word(rest, &rest);
+        char *keys = split_word(rest, &rest);
+        if (strcmp(kw, "keys") != 0 || strlen(keys) != 2 || *rest)
+            return fail(ps, ps->line, "after the numbers: 'keys XY' (X lowers, Y raises)");
+        for (int i = 0; i < 2; i++) {
+            if (!isalpha((unsigned char)keys[i]) || strchr(reserved_keys, keys[i]))
+                return fail(ps, ps->line, "key '%c' is taken by the player (or not a letter)",
+                            keys[i]);
+            for (size_t j = 0; j < st->nadjust; j++)
+                if (st->adjust[j].key_dec == keys[i] || st->adjust[j].key_inc == keys[i])
+                    return fail(ps, ps->line, "key '%c' is used twice in this step", keys[i]);
+        }
+        if (keys[0] == keys[1])
+            return fail(ps, ps->line, "the two keys must differ");
+        a.key_dec = keys[0];
+        a.key_inc = keys[1];
+    }
+    for (size_t j = 0; j < st->nadjust; j++)
+        if (st->adjust[j].param == k)
+            return fail(ps, ps->line, "%s is adjusted twice in this step", key);
+    st->adjust[st->nadjust++] = a;
+    ps->step_has_controls = true;
+    return RB_OK;
+}
+
+static enum rb_status do_readout(struct parser *ps, char *rest)
+{
+    struct lesson_step *st = ps->step;
+    if (!ps->step_has_scene)
+        return fail(ps, ps->line, "readout comes after the step's scene line");
+    if (st->nreadouts >= LESSON_MAX_READOUTS)
+        return fail(ps, ps->line, "at most %d readouts per step", LESSON_MAX_READOUTS);
+    char *name = split_word(rest, &rest);
+    char *arg = split_word(rest, &rest);
+    if (*rest)
+        return fail(ps, ps->line, "readout NAME [ARG]: too many words");
+    struct readout ro;
+    char why[160];
+    if (readout_parse(name, arg, &ro, why, sizeof why) != RB_OK)
+        return fail(ps, ps->line, "%s", why);
+    for (const char *const *k = readout_keys(ro.kind); *k; k++)
+        if (fig_param_index(st->scene, *k) < 0)
+            return fail(ps, ps->line, "readout '%s' needs parameter '%s', which scene '%s' lacks",
+                        name, *k, st->scene->id);
+    st->readouts[st->nreadouts++] = ro;
+    ps->step_has_controls = true;
+    return RB_OK;
+}
+
+static enum rb_status do_question(struct parser *ps, char *rest)
+{
+    struct lesson_question *q = &ps->step->question;
+    if (q->kind != LESSON_Q_NONE)
+        return fail(ps, ps->line, "a step asks at most one question");
+    char *kind = split_word(rest, &rest);
+    if (strcmp(kind, "number") == 0)
+        q->kind = LESSON_Q_NUMBER;
+    else if (strcmp(kind, "choice") == 0)
+        q->kind = LESSON_Q_CHOICE;
+    else
+        return fail(ps, ps->line, "question is 'number' or 'choice', not '%s'", kind);
+    q->line = ps->line;
+    q->correct = -1;
+    if (*rest && append_text(&q->prompt, rest, false))
+        return RB_ENOMEM;
+    ps->text_target = &q->prompt;
+    ps->have_question_answer = false;
+    return RB_OK;
+}
+
+static enum rb_status do_answer(struct parser *ps, char *rest)
+{
+    struct lesson_question *q = &ps->step->question;
+    if (q->kind != LESSON_Q_NUMBER)
+        return fail(ps, ps->line, "answer belongs to a 'question number'");
+    if (ps->have_question_answer)
+        return fail(ps, ps->line, "the question already has an answer");
+    char *w = split_word(rest, &rest);
+    if (!read_number(w, &q->answer))
+        return fail(ps, ps->line, "answer '%s' is not a number", w);
+    q->tolerance = -1;
+    while (*rest) {
+        char *kw = split_word(rest, &rest);
+        char *val = split_word(rest, &rest);
+        if (strcmp(kw, "unit") == 0) {
+            if (!*val || strlen(val) >= sizeof q->unit)
+                return fail(ps, ps->line, "unit needs a short name (deg, rad, deg/s, m)");
+            snprintf(q->unit, sizeof q->unit, "%s", val);
+        } else if (strcmp(kw, "tolerance") == 0) {
+            if (!read_number(val, &q->tolerance) || !(q->tolerance > 0))
+                return fail(ps, ps->line, "tolerance must be a positive number");
+        } else {
+            return fail(ps, ps->line, "answer VALUE [unit U] tolerance TOL: unknown '%s'", kw);
+        }
+    }
+    if (q->tolerance < 0)
+        return fail(ps, ps->line, "answer needs a tolerance (e.g. 'tolerance 0.01')");
+    ps->have_question_answer = true;
+    ps->text_target = NULL;
+    return RB_OK;
+}
+
+static enum rb_status do_choice(struct parser *ps, char *rest, bool correct)
+{
+    struct lesson_question *q = &ps->step->question;
+    if (q->kind != LESSON_Q_CHOICE)
+        return fail(ps, ps->line, "%s belongs to a 'question choice'",
+                    correct ? "correct" : "option");
+    if (q->nchoices >= LESSON_MAX_CHOICES)
+        return fail(ps, ps->line, "at most %d options", LESSON_MAX_CHOICES);
+    if (!*rest)
+        return fail(ps, ps->line, "an option needs its text");
+    if (correct) {
+        if (q->correct >= 0)
+            return fail(ps, ps->line, "only one option can be the correct one");
+        q->correct = (int)q->nchoices;
+        ps->have_question_answer = true;
+    }
+    q->choices[q->nchoices] = strdup(rest);
+    if (!q->choices[q->nchoices])
+        return RB_ENOMEM;
+    ps->text_target = &q->choices[q->nchoices];
+    q->nchoices++;
+    return RB_OK;
+}
+
+/* Checks at the end of a step (line: where the next one starts). */
+static enum rb_status finish_step(struct parser *ps)
+{
+    struct lesson_step *st = ps->step;
+    if (!st)
+        return RB_OK;
+    if (!st->scene)
+        return fail(ps, st->line, "the first step needs a scene line");
+    if (!st->text)
+        return fail(ps, st->line, "step '%s' has no text (indent it under the step line)",
+                    st->title);
+    struct lesson_question *q = &st->question;
+    if (q->kind != LESSON_Q_NONE) {
+        if (!q->prompt)
+            return fail(ps, q->line, "the question has no text");
+        if (!ps->have_question_answer)
+            return fail(ps, q->line, "question without an answer (%s)",
+                        q->kind == LESSON_Q_NUMBER ? "add 'answer VALUE tolerance TOL'"
+                                                   : "mark one option with 'correct'");
+        if (q->kind == LESSON_Q_CHOICE && q->nchoices < 2)
+            return fail(ps, q->line, "a choice question needs at least two options");
+        if (!q->explain)
+            return fail(ps, q->line, "the question has no explanation (explain)");
+    }
+    const char *texts[3 + LESSON_MAX_CHOICES] = {st->text, q->prompt, q->hint};
+    for (size_t i = 0; i < q->nchoices; i++)
+        texts[3 + i] = q->choices[i];
+    for (size_t i = 0; i < 3 + q->nchoices; i++) {
+        const char *why = texts[i] ? lesson_markup_check(texts[i]) : NULL;
+        if (why)
+            return fail(ps, i == 0 ? st->line : q->line, "%s", why);
+    }
+    if (q->explain && lesson_markup_check(q->explain))
+        return fail(ps, q->line, "%s", lesson_markup_check(q->explain));
+    return RB_OK;
+}
+
+static enum rb_status new_step(struct parser *ps, char *rest)
+{
+    enum rb_status s = finish_step(ps);
+    if (s)
+        return s;
+    struct lesson *l = ps->l;
+    if (l->nsteps >= LESSON_MAX_STEPS)
+        return fail(ps, ps->line, "at most %d steps in a lesson", LESSON_MAX_STEPS);
+    struct lesson_step *steps = realloc(l->steps, (l->nsteps + 1) * sizeof *steps);
+    if (!steps)
+        return RB_ENOMEM;
+    l->steps = steps;
+    struct lesson_step *st = &steps[l->nsteps];
+    memset(st, 0, sizeof *st);
+    if (l->nsteps > 0) { /* no scene line: the previous step's scene, values and controls */
+        const struct lesson_step *prev = &steps[l->nsteps - 1];
+        st->scene = prev->scene;
+        memcpy(st->values, prev->values, sizeof st->values);
+        memcpy(st->adjust, prev->adjust, sizeof st->adjust);
+        st->nadjust = prev->nadjust;
+        memcpy(st->readouts, prev->readouts, sizeof st->readouts);
+        st->nreadouts = prev->nreadouts;
+    }
+    l->nsteps++;
+    st->line = ps->line;
+    if (!*rest)
+        return fail(ps, ps->line, "step needs a title");
+    st->title = strdup(rest);
+    if (!st->title)
+        return RB_ENOMEM;
+    ps->step = st;
+    ps->text_target = &st->text;
+    ps->step_has_scene = false;
+    ps->step_has_controls = false;
+    ps->have_question_answer = false;
+    return RB_OK;
+}
+
+static enum rb_status directive(struct parser *ps, char *line)
+{
+    char *rest;
+    char *word = split_word(line, &rest);
+    struct lesson *l = ps->l;
+    /* trailing blanks are not part of a value */
+    size_t n = strlen(rest);
+    while (n && (rest[n - 1] == ' ' || rest[n - 1] == '\t' || rest[n - 1] == '\r'))
+        rest[--n] = '\0';
+    ps->text_target = NULL;
+
+    if (strcmp(word, "lesson") == 0) {
+        if (l->name)
+            return fail(ps, ps->line, "the lesson line appears twice");
+        char *num = split_word(rest, &rest);
+        char *name = split_word(rest, &rest);
+        char *end;
+        long v = strtol(num, &end, 10);
+        if (!*num || *end || v < 1 || v > 99 || !*name || *rest)
+            return fail(ps, ps->line, "lesson NUMBER NAME (a number 1-99 and one word)");
+        l->number = (int)v;
+        l->name = strdup(name);
+        return l->name ? RB_OK : RB_ENOMEM;
+    }
+    if (!l->name)
+        return fail(ps, ps->line, "a lesson file starts with 'lesson NUMBER NAME'");
+    if (strcmp(word, "title") == 0 || strcmp(word, "summary") == 0) {
+        char **dst = word[0] == 't' ? &l->title : &l->summary;
+        if (ps->step)
+            return fail(ps, ps->line, "%s belongs before the first step", word);
+        if (*dst)
+            return fail(ps, ps->line, "%s appears twice", word);
+        if (!*rest)
+            return fail(ps, ps->line, "%s needs its text", word);
+        const char *why = lesson_markup_check(rest);
+        if (why)
+            return fail(ps, ps->line, "%s", why);
+        *dst = strdup(rest);
+        return *dst ? RB_OK : RB_ENOMEM;
+    }
+    if (strcmp(word, "step") == 0)
+        return new_step(ps, rest);
+    if (!ps->step)
+        return fail(ps, ps->line, "'%s' belongs inside a step", word);
+    /* the step's text may follow its scene, adjust and readout lines */
+    if (strcmp(word, "scene") == 0 || strcmp(word, "adjust") == 0 ||
+        strcmp(word, "readout") == 0) {
+        if (ps->step->question.kind != LESSON_Q_NONE)
+            return fail(ps, ps->line, "%s belongs before the step's question", word);
+        ps->text_target = &ps->step->text;
+        return word[0] == 's' ? do_scene(ps, rest)
+               : word[0] == 'a' ? do_adjust(ps, rest)
+                                : do_readout(ps, rest);
+    }
+    if (strcmp(word, "question") == 0)
+        return do_question(ps, rest);
+    if (strcmp(word, "answer") == 0)
+        return do_answer(ps, rest);
+    if (strcmp(word, "option") == 0 || strcmp(word, "correct") == 0)
+        return do_choice(ps, rest, word[0] == 'c');
+    if (strcmp(word, "hint") == 0 || strcmp(word, "explain") == 0) {
+        struct lesson_question *q = &ps->step->question;
+        if (q->kind == LESSON_Q_NONE)
+            return fail(ps, ps->line, "%s belongs to a question", word);
+        char **dst = word[0] == 'h' ? &q->hint : &q->explain;
+        if (*dst)
+            return fail(ps, ps->line, "%s appears twice", word);
+        if (*rest && append_text(dst, rest, false))
+            return RB_ENOMEM;
+        if (!*dst) {
+            *dst = strdup("");
+            if (!*dst)
+                return RB_ENOMEM;
+        }
+        ps->text_target = dst;
+        return RB_OK;
+    }
+    return fail(ps, ps->line, "unknown directive '%s'", word);
+}
+
+void lesson_free(struct lesson *l)
+{
+    for (size_t i = 0; i < l->nsteps; i++) {
+        struct lesson_step *st = &l->steps[i];
+        free(st->title);
+        free(st->text);
+        free(st->question.prompt);
+        free(st->question.hint);
+        free(st->question.explain);
+        for (size_t c = 0; c < st->question.nchoices; c++)
+            free(st->question.choices[c]);
+    }
+    free(l->steps);
+    free(l->name);
+    free(l->title);
+    free(l->summary);
+    free(l->file);
+    memset(l, 0, sizeof *l);
+}
+
+enum rb_status lesson_parse(const char *file, const char *text, struct lesson *out, char *err,
+                            size_t err_size)
+{
+    memset(out, 0, sizeof *out);
+    struct parser ps = {.file = file, .err = err, .err_size = err_size, .l = out};
+    enum rb_status st = RB_OK;
+    const char *p = text;
+    bool pending_blank = false;
+    while (*p && st == RB_OK) {
+        const char *e = strchr(p, '\n');
+        size_t n = e ? (size_t)(e - p) : strlen(p);
+        char *line = malloc(n + 1);
+        if (!line) {
+            st = RB_ENOMEM;
+            break;
+        }
+        memcpy(line, p, n);
+        line[n] = '\0';
+        if (n && line[n - 1] == '\r')
+            line[--n] = '\0';
+        ps.line++;
+        p = e ? e + 1 : p + n;
+
+        bool blank = strspn(line, " \t") == n;
+        if (blank) {
+            pending_blank = ps.text_target != NULL;
+        } else if (line[0] == '#') {
+            /* comment */
+        } else if (line[0] == ' ' || line[0] == '\t') {
+            if (!ps.text_target) {
+                st = fail(&ps, ps.line, "indented text here belongs to no step, question, "
+                                        "hint or explanation");
+            } else {
+                const char *t = line + strspn(line, " \t");
+                if (pending_blank && *ps.text_target)
+                    st = append_text(ps.text_target, "", true);
+                if (!st)
+                    st = append_text(ps.text_target, t, false);
+            }
+            pending_blank = false;
+        } else {
+            pending_blank = false;
+            st = directive(&ps, line);
+        }
+        free(line);
+    }
+    if (st == RB_OK)
+        st = finish_step(&ps);
+    if (st == RB_OK && !out->name)
+        st = fail(&ps, 1, "a lesson file starts with 'lesson NUMBER NAME'");
+    if (st == RB_OK && !out->title)
+        st = fail(&ps, 1, "the lesson has no title line");
+    if (st == RB_OK && out->nsteps == 0)
+        st = fail(&ps, ps.line, "the lesson has no steps");
+    if (st == RB_OK) {
+        out->file = strdup(file);
+        if (!out->file)
+            st = RB_ENOMEM;
+    }
+    if (st == RB_ENOMEM)
+        snprintf(err, err_size, "%s: out of memory", file);
+    if (st != RB_OK)
+        lesson_free(out);
+    return st;
+}
+
+/* --- sets ----------------------------------------------------------------- */
+
+void lesson_set_free(struct lesson_set *set)
+{
+    for (size_t i = 0; i < set->n; i++)
+        lesson_free(&set->lessons[i]);
+    free(set->lessons);
+    memset(set, 0, sizeof *set);
+}
+
+static int by_number(const void *a, const void *b)
+{
+    const struct lesson *x = a, *y = b;
+    return (x->number > y->number) - (x->number < y->number);
+}
+
+static int by_name(const void *a, const void *b)
+{
+    return strcmp(*(char *const *)a, *(char *const *)b);
+}
+
+static enum rb_status add_lesson(struct lesson_set *set, const char *file, const char *text,
+                                 char *err, size_t err_size)
+{
+    struct lesson l;
+    enum rb_status st = lesson_parse(file, text, &l, err, err_size);
+    if (st)
+        return st;
+    for (size_t i = 0; i < set->n; i++)
+        if (set->lessons[i].number == l.number || strcmp(set->lessons[i].name, l.name) == 0) {
+            snprintf(err, err_size, "%s:1: lesson %d '%s' has the number or name of %s", file,
+                     l.number, l.name, set->lessons[i].file);
+            lesson_free(&l);
+            return RB_EPARSE;
+        }
+    struct lesson *p = realloc(set->lessons, (set->n + 1) * sizeof *p);
+    if (!p) {
+        lesson_free(&l);
+        return RB_ENOMEM;
+    }
+    set->lessons = p;
+    set->lessons[set->n++] = l;
+    return RB_OK;
+}
+
+static char *slurp(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    char *buf = NULL;
+    size_t len = 0, cap = 0, n;
+    char chunk[4096];
+    while ((n = fread(chunk, 1, sizeof chunk, f)) > 0) {
+        if (len + n + 1 > cap) {
+            cap = (len + n + 1) * 2;
+            char *q = realloc(buf, cap);
+            if (!q) {
+                free(buf);
+                fclose(f);
+                return NULL;
+            }
+            buf = q;
+        }
+        memcpy(buf + len, chunk, n);
+        len += n;
+    }
+    bool bad = ferror(f);
+    fclose(f);
+    if (bad) {
+        free(buf);
+        return NULL;
+    }
+    if (!buf)
+        buf = calloc(1, 1);
+    else
+        buf[len] = '\0';
+    return buf;
+}
+
+static enum rb_status load_dir(const char *dir, struct lesson_set *out, char *err,
+                               size_t err_size)
+{
+    DIR *d = opendir(dir);
+    if (!d) {
+        snprintf(err, err_size, "%s: %s", dir, strerror(errno));
+        return RB_EIO;
+    }
+    char **names = NULL;
+    size_t n = 0;
+    enum rb_status st = RB_OK;
+    struct dirent *de;
+    while ((de = readdir(d)) != NULL && st == RB_OK) {
+        size_t len = strlen(de->d_name);
+        if (len <= 7 || strcmp(de->d_name + len - 7, ".lesson") != 0 || de->d_name[0] == '.')
+            continue;
+        char **q = realloc(names, (n + 1) * sizeof *q);
+        if (!q || !(q[n] = strdup(de->d_name))) {
+            if (q)
+                names = q;
+            st = RB_ENOMEM;
+            break;
+        }
+        names = q;
+        n++;
+    }
+    closedir(d);
+    if (n)
+        qsort(names, n, sizeof *names, by_name);
+    for (size_t i = 0; i < n && st == RB_OK; i++) {
+        char path[4096];
+        snprintf(path, sizeof path, "%s/%s", dir, names[i]);
+        char *text = slurp(path);
+        if (!text) {
+            snprintf(err, err_size, "%s: %s", path, strerror(errno ? errno : EIO));
+            st = RB_EIO;
+            break;
+        }
+        st = add_lesson(out, path, text, err, err_size);
+        free(text);
+    }
+    for (size_t i = 0; i < n; i++)
+        free(names[i]);
+    free(names);
+    if (st == RB_OK && out->n == 0) {
+        snprintf(err, err_size, "%s: no *.lesson files there", dir);
+        st = RB_EIO;
+    }
+    return st;
+}
+
+enum rb_status lesson_set_load(const char *dir, struct lesson_set *out, char *err,
+                               size_t err_size)
+{
+    memset(out, 0, sizeof *out);
+    enum rb_status st = RB_OK;
+    if (dir) {
+        st = load_dir(dir, out, err, err_size);
+    } else {
+        for (size_t i = 0; i < lesson_source_count && st == RB_OK; i++) {
+            char name[256];
+            snprintf(name, sizeof name, "lessons/%s", lesson_sources[i].name);
+            st = add_lesson(out, name, lesson_sources[i].text, err, err_size);
+        }
+    }
+    if (st != RB_OK) {
+        if (st == RB_ENOMEM)
+            snprintf(err, err_size, "out of memory reading the lessons");
+        lesson_set_free(out);
+        return st;
+    }
+    qsort(out->lessons, out->n, sizeof *out->lessons, by_number);
+    return RB_OK;
+}
+
+int lesson_set_find(const struct lesson_set *set, const char *key)
+{
+    if (!key)
+        return -1;
+    char *end;
+    long v = strtol(key, &end, 10);
+    for (size_t i = 0; i < set->n; i++) {
+        if (*key && !*end && set->lessons[i].number == v)
+            return (int)i;
+        if (strcmp(set->lessons[i].name, key) == 0)
+            return (int)i;
+    }
+    return -1;
+}

@@ -1,0 +1,361 @@
+#include "readout.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+#define DEG (M_PI / 180.0)
+
+static const char *const names[READOUT_KIND_COUNT] = {
+    "angles", "matrix", "elemental", "nodes", "pair", "pqr", "pqr-dot", "axes",
+};
+
+static const char *const keys_angles[] = {"psi", "theta", "phi", NULL};
+static const char *const keys_pair[] = {"a", "b", NULL};
+static const char *const keys_pqr[] = {"theta", "phi", "psi_dot", "theta_dot", "phi_dot", NULL};
+static const char *const keys_pqr_dot[] = {"theta",    "phi",        "psi_dot",  "theta_dot",
+                                           "phi_dot",  "psi_ddot",   "theta_ddot",
+                                           "phi_ddot", NULL};
+static const char *const keys_axes[] = {"theta", "phi", NULL};
+
+enum rb_status readout_parse(const char *name, const char *arg, struct readout *out, char *why,
+                             size_t why_size)
+{
+    memset(out, 0, sizeof *out);
+    out->seq = ROT_SEQUENCE_321;
+    for (int k = 0; k < READOUT_KIND_COUNT; k++) {
+        if (strcmp(name, names[k]) != 0)
+            continue;
+        out->kind = (enum readout_kind)k;
+        if (arg && *arg) {
+            if (k != READOUT_MATRIX) {
+                snprintf(why, why_size, "readout '%s' takes no argument", name);
+                return RB_EINVAL;
+            }
+            out->seq_given = true;
+            if (rot_sequence_parse(arg, &out->seq) != RB_OK) {
+                snprintf(why, why_size,
+                         "'%s' is no rotation sequence (three axes 1-3, no two equal in a row)",
+                         arg);
+                return RB_EINVAL;
+            }
+        }
+        return RB_OK;
+    }
+    snprintf(why, why_size,
+             "unknown readout '%s' (angles, matrix, elemental, nodes, pair, pqr, pqr-dot, axes)",
+             name);
+    return RB_EINVAL;
+}
+
+const char *readout_name(enum readout_kind kind)
+{
+    return kind < READOUT_KIND_COUNT ? names[kind] : "?";
+}
+
+const char *const *readout_keys(enum readout_kind kind)
+{
+    switch (kind) {
+    case READOUT_PAIR: return keys_pair;
+    case READOUT_PQR: return keys_pqr;
+    case READOUT_PQR_DOT: return keys_pqr_dot;
+    case READOUT_AXES: return keys_axes;
+    default: return keys_angles;
+    }
+}
+
+static double get(const struct fig_def *def, const double *values, const char *key)
+{
+    int i = def ? fig_param_index(def, key) : -1;
+    return i >= 0 ? values[i] : 0.0;
+}
+
+/* Columns taken by a UTF-8 string: continuation bytes and combining marks take none. */
+static int text_width(const char *s)
+{
+    int w = 0;
+    for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
+        if ((*p & 0xC0) == 0x80)
+            continue;
+        if (p[0] == 0xCC && p[1] >= 0x80 && p[1] <= 0xBF) /* U+0300-U+033F */
+            continue;
+        if (p[0] == 0xCD && p[1] >= 0x80 && p[1] <= 0xAF) /* U+0340-U+036F */
+            continue;
+        w++;
+    }
+    return w;
+}
+
+/* Append str to dst padded with spaces to `cols` columns. */
+static void pad_cat(char *dst, size_t size, const char *str, int cols)
+{
+    size_t n = strlen(dst);
+    snprintf(dst + n, size - n, "%s", str);
+    for (int w = text_width(str); w < cols; w++) {
+        n = strlen(dst);
+        if (n + 1 < size) {
+            dst[n] = ' ';
+            dst[n + 1] = '\0';
+        }
+    }
+}
+
+static void add(struct readout_text *t, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+static void add(struct readout_text *t, const char *fmt, ...)
+{
+    if (t->nlines >= READOUT_MAX_LINES)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    char *line = t->lines[t->nlines++];
+    vsnprintf(line, sizeof t->lines[0], fmt, ap);
+    va_end(ap);
+    int w = text_width(line);
+    if (w > t->width)
+        t->width = w;
+}
+
+/* A number that never shows as "-0.000". */
+static double tidy(double x, double eps)
+{
+    return fabs(x) < eps ? 0.0 : x;
+}
+
+struct sym {
+    const char *psi, *theta, *phi, *deg, *degs, *degs2, *sub[4], *dot, *ddot, *minus;
+};
+
+static struct sym symbols(bool u)
+{
+    if (u)
+        return (struct sym){"ψ", "θ", "φ", "°", "°/s", "°/s²", {"₀", "₁", "₂", "₃"},
+                            "\xcc\x87", "\xcc\x88", "−"};
+    return (struct sym){"psi", "theta", "phi", " deg", " deg/s", " deg/s^2", {"0", "1", "2", "3"},
+                        "'", "''", "-"};
+}
+
+static const char *angle_name(const struct sym *s, int i)
+{
+    return i == 0 ? s->psi : i == 1 ? s->theta : s->phi;
+}
+
+static void matrix_rows(struct readout_text *t, const struct mat3 *m, const char *const lab[3])
+{
+    for (int r = 0; r < 3; r++)
+        add(t, "%s[%7.3f %7.3f %7.3f ]", lab ? lab[r] : "", tidy(m->m[r][0], 5e-4),
+            tidy(m->m[r][1], 5e-4), tidy(m->m[r][2], 5e-4));
+}
+
+static void fmt_angles(const double a[3], const struct sym *s, struct readout_text *t)
+{
+    add(t, "Angles");
+    for (int i = 0; i < 3; i++)
+        add(t, "%-5s %8.1f%-4s = %7.4f rad", angle_name(s, i), tidy(a[i], 0.05), s->deg,
+            tidy(a[i] * DEG, 5e-5));
+}
+
+static void fmt_matrix(const struct readout *ro, const double a[3], const struct sym *s,
+                       struct readout_text *t)
+{
+    double rad[3] = {a[0] * DEG, a[1] * DEG, a[2] * DEG};
+    struct mat3 r;
+    char name[4];
+    rot_matrix(&ro->seq, rad, &r);
+    rot_sequence_name(&ro->seq, name);
+    add(t, "R = R%s(%s) R%s(%s) R%s(%s)   (%s)", s->sub[ro->seq.axis[2]], angle_name(s, 2),
+        s->sub[ro->seq.axis[1]], angle_name(s, 1), s->sub[ro->seq.axis[0]], angle_name(s, 0),
+        name);
+    char l0[16], l1[16], l2[16];
+    snprintf(l0, sizeof l0, "i%s ", s->sub[3]);
+    snprintf(l1, sizeof l1, "j%s ", s->sub[3]);
+    snprintf(l2, sizeof l2, "k%s ", s->sub[3]);
+    const char *lab[3] = {l0, l1, l2};
+    matrix_rows(t, &r, lab);
+    add(t, "rows: body axes in S%s", s->sub[0]);
+}
+
+static void fmt_elemental(const double a[3], const struct sym *s, struct readout_text *t)
+{
+    struct mat3 m[3];
+    int axis[3] = {3, 2, 1};
+    for (int k = 0; k < 3; k++)
+        rot_elemental(axis[k], a[k] * DEG, &m[k]);
+    char head[160] = "";
+    for (int k = 0; k < 3; k++) {
+        char h[64];
+        snprintf(h, sizeof h, "R%s(%s): S%s to S%s", s->sub[axis[k]], angle_name(s, k),
+                 s->sub[k], s->sub[k + 1]);
+        pad_cat(head, sizeof head, h, k < 2 ? 24 : 0);
+    }
+    add(t, "%s", head);
+    for (int r = 0; r < 3; r++) {
+        char line[160] = "";
+        for (int k = 0; k < 3; k++) {
+            char c[64];
+            snprintf(c, sizeof c, "[%6.3f %6.3f %6.3f]", tidy(m[k].m[r][0], 5e-4),
+                     tidy(m[k].m[r][1], 5e-4), tidy(m[k].m[r][2], 5e-4));
+            pad_cat(line, sizeof line, c, k < 2 ? 24 : 0);
+        }
+        add(t, "%s", line);
+    }
+}
+
+static void fmt_nodes(const double a[3], const struct sym *s, struct readout_text *t)
+{
+    struct rot_sequence seq = ROT_SEQUENCE_321;
+    double rad[3] = {a[0] * DEG, a[1] * DEG, a[2] * DEG}, n[3], back[3];
+    struct mat3 r;
+    enum rb_status st = rot_line_of_nodes(&seq, rad, n);
+    add(t, "Line of nodes j%s = j%s (9.2) in S%s", s->sub[1], s->sub[2], s->sub[0]);
+    if (st == RB_EGIMBAL)
+        add(t, "  undefined: i%s parallel to k%s", s->sub[3], s->sub[0]);
+    else
+        add(t, "  (%6.3f, %6.3f, %6.3f)", tidy(n[0], 5e-4), tidy(n[1], 5e-4), tidy(n[2], 5e-4));
+    rot_matrix(&seq, rad, &r);
+    st = rot_angles(&seq, &r, back);
+    add(t, "  read back: %s %.1f%s %s %.1f%s %s %.1f%s", s->psi, tidy(back[0] / DEG, 0.05),
+        s->deg, s->theta, tidy(back[1] / DEG, 0.05), s->deg, s->phi, tidy(back[2] / DEG, 0.05),
+        s->deg);
+    if (st == RB_EGIMBAL)
+        add(t, "  gimbal lock: only %s %s %s counts", s->psi, a[1] > 0 ? s->minus : "+", s->phi);
+}
+
+static void fmt_pair(double adeg, double bdeg, bool u, struct readout_text *t)
+{
+    struct mat3 ma, mb;
+    double diff = readout_pair_values(adeg, bdeg, &ma, &mb);
+    char head[96] = "";
+    pad_cat(head, sizeof head, "(a) i first, then j", 24);
+    pad_cat(head, sizeof head, "(b) j first, then i", 0);
+    add(t, "%s", head);
+    for (int r = 0; r < 3; r++)
+        add(t, "[%6.3f %6.3f %6.3f]  [%6.3f %6.3f %6.3f]", tidy(ma.m[r][0], 5e-4),
+            tidy(ma.m[r][1], 5e-4), tidy(ma.m[r][2], 5e-4), tidy(mb.m[r][0], 5e-4),
+            tidy(mb.m[r][1], 5e-4), tidy(mb.m[r][2], 5e-4));
+    double ab = fabs(adeg * DEG * bdeg * DEG);
+    add(t, "largest difference %.4f", diff);
+    add(t, "|a b| in rad%s     %.4f", u ? "²" : "^2", ab);
+}
+
+void readout_pqr_values(double theta_deg, double phi_deg, const double rates_deg_s[3],
+                        struct readout_pqr *out)
+{
+    double ang[3] = {0.0, theta_deg * DEG, phi_deg * DEG};
+    double rates[3] = {rates_deg_s[0] * DEG, rates_deg_s[1] * DEG, rates_deg_s[2] * DEG};
+    double e[3], l[3], n[3];
+    rot_rates_321(ang, rates, e);
+    rot_rates_linear(ang, rates, l);
+    rot_rates_no_pitch(ang, rates, n);
+    for (int i = 0; i < 3; i++) {
+        out->exact[i] = e[i] / DEG;
+        out->linear[i] = l[i] / DEG;
+        out->no_pitch[i] = n[i] / DEG;
+    }
+}
+
+static void fmt_pqr(const struct fig_def *def, const double *v, const struct sym *s,
+                    struct readout_text *t)
+{
+    double rates[3] = {get(def, v, "psi_dot"), get(def, v, "theta_dot"), get(def, v, "phi_dot")};
+    struct readout_pqr o;
+    readout_pqr_values(get(def, v, "theta"), get(def, v, "phi"), rates, &o);
+    char head[96] = "";
+    pad_cat(head, sizeof head, s->degs + (s->degs[0] == ' '), 10);
+    add(t, "%s%9s %8s %8s", head, "(9.9)", "(9.10)", "(9.12)");
+    const char *nm[3] = {"p", "q", "r"};
+    double e10 = 0, e12 = 0;
+    for (int i = 0; i < 3; i++) {
+        add(t, "%-8s  %9.2f %8.2f %8.2f", nm[i], tidy(o.exact[i], 0.005), tidy(o.linear[i], 0.005),
+            tidy(o.no_pitch[i], 0.005));
+        e10 = fmax(e10, fabs(o.linear[i] - o.exact[i]));
+        e12 = fmax(e12, fabs(o.no_pitch[i] - o.exact[i]));
+    }
+    add(t, "%-8s  %9s %8.2f %8.2f", "error", "", e10, e12);
+}
+
+static void fmt_pqr_dot(const struct fig_def *def, const double *v, const struct sym *s,
+                        struct readout_text *t)
+{
+    double ang[3] = {0.0, get(def, v, "theta") * DEG, get(def, v, "phi") * DEG};
+    double rates[3] = {get(def, v, "psi_dot") * DEG, get(def, v, "theta_dot") * DEG,
+                       get(def, v, "phi_dot") * DEG};
+    double acc[3] = {get(def, v, "psi_ddot") * DEG, get(def, v, "theta_ddot") * DEG,
+                     get(def, v, "phi_ddot") * DEG};
+    double ex[3], li[3];
+    rot_accel(&ROT_SEQUENCE_321, ang, rates, acc, ex);
+    rot_accel_linear(ang, rates, acc, li);
+    char head[96] = "";
+    pad_cat(head, sizeof head, s->degs2 + (s->degs2[0] == ' '), 10);
+    add(t, "%s%7s %7s %6s", head, "exact", "(9.16)", "error");
+    const char *nm[3] = {"p", "q", "r"};
+    for (int i = 0; i < 3; i++) {
+        char lab[16];
+        snprintf(lab, sizeof lab, "%s%s", nm[i], s->dot);
+        add(t, "%-*s%7.2f %7.2f %6.2f", 10 + (int)strlen(lab) - text_width(lab), lab,
+            tidy(ex[i] / DEG, 0.005), tidy(li[i] / DEG, 0.005), fabs(ex[i] - li[i]) / DEG);
+    }
+}
+
+static void fmt_axes(const struct fig_def *def, const double *v, const struct sym *s,
+                     struct readout_text *t)
+{
+    double th = get(def, v, "theta") * DEG, ph = get(def, v, "phi") * DEG;
+    double e[3][3], l[3][3];
+    rot_body_axes_in_s1(th, ph, e[0], e[1], e[2]);
+    rot_body_axes_in_s1_linear(th, ph, l[0], l[1], l[2]);
+    add(t, "In S%s      exact (9.13)          first order (9.14)", s->sub[1]);
+    const char *nm[3] = {"i", "j", "k"};
+    for (int r = 0; r < 3; r++)
+        add(t, "%s%s  [%6.3f %6.3f %6.3f] [%6.3f %6.3f %6.3f]", nm[r], s->sub[3],
+            tidy(e[r][0], 5e-4), tidy(e[r][1], 5e-4), tidy(e[r][2], 5e-4), tidy(l[r][0], 5e-4),
+            tidy(l[r][1], 5e-4), tidy(l[r][2], 5e-4));
+    add(t, "largest difference %.4f", rot_body_axes_linear_error(th, ph));
+}
+
+double readout_pair_values(double a_deg, double b_deg, struct mat3 *out_a, struct mat3 *out_b)
+{
+    rot_compose_two(1, a_deg * DEG, 2, b_deg * DEG, false, out_a);
+    rot_compose_two(2, b_deg * DEG, 1, a_deg * DEG, false, out_b);
+    double d = 0.0;
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++)
+            d = fmax(d, fabs(out_a->m[r][c] - out_b->m[r][c]));
+    return d;
+}
+
+void readout_format(const struct readout *ro, const struct fig_def *def, const double *values,
+                    bool unicode, struct readout_text *out)
+{
+    memset(out, 0, sizeof *out);
+    struct sym s = symbols(unicode);
+    double a[3] = {get(def, values, "psi"), get(def, values, "theta"), get(def, values, "phi")};
+    switch (ro->kind) {
+    case READOUT_ANGLES: fmt_angles(a, &s, out); break;
+    case READOUT_MATRIX: {
+        /* no sequence written: the scene's own "seq" choice when it has one */
+        struct readout r = *ro;
+        int k = def ? fig_param_index(def, "seq") : -1;
+        if (!ro->seq_given && k >= 0 && def->params[k].kind == FIGP_CHOICE) {
+            int c = (int)lround(values[k]);
+            size_t nc = 0;
+            while (def->params[k].choices[nc])
+                nc++;
+            if (c >= 0 && (size_t)c < nc)
+                rot_sequence_parse(def->params[k].choices[c], &r.seq);
+        }
+        fmt_matrix(&r, a, &s, out);
+        break;
+    }
+    case READOUT_ELEMENTAL: fmt_elemental(a, &s, out); break;
+    case READOUT_NODES: fmt_nodes(a, &s, out); break;
+    case READOUT_PAIR:
+        fmt_pair(get(def, values, "a"), get(def, values, "b"), unicode, out);
+        break;
+    case READOUT_PQR: fmt_pqr(def, values, &s, out); break;
+    case READOUT_PQR_DOT: fmt_pqr_dot(def, values, &s, out); break;
+    case READOUT_AXES: fmt_axes(def, values, &s, out); break;
+    default: break;
+    }
+}

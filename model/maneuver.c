@@ -1,0 +1,295 @@
+#include "maneuver.h"
+
+#include <ctype.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "numparse.h"
+
+#define TWO_PI 6.283185307179586
+
+void maneuver_init(struct maneuver *out, enum maneuver_kind kind, double amplitude)
+{
+    *out = (struct maneuver){
+        .kind = kind,
+        .amplitude = amplitude,
+        .ramp_time = MANEUVER_RAMP_TIME,
+        .freq = kind == MANEUVER_SINE_DWELL ? MANEUVER_DWELL_FREQ : MANEUVER_SINE_FREQ,
+        .dwell = MANEUVER_DWELL_TIME,
+    };
+}
+
+void maneuver_free(struct maneuver *m)
+{
+    free(m->t);
+    free(m->delta);
+    m->t = m->delta = NULL;
+    m->n = 0;
+}
+
+/* Index k with t[k] <= t < t[k+1] by bisection; the caller has ruled out the ends. */
+static size_t table_find(const struct maneuver *m, double t)
+{
+    size_t lo = 0, hi = m->n - 1;
+    while (hi - lo > 1) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (m->t[mid] <= t)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
+static double table_steer(const struct maneuver *m, double t)
+{
+    if (m->n == 0)
+        return 0;
+    if (t <= m->t[0])
+        return m->delta[0];
+    if (t >= m->t[m->n - 1])
+        return m->delta[m->n - 1];
+    size_t k = table_find(m, t);
+    double s = (t - m->t[k]) / (m->t[k + 1] - m->t[k]);
+    return m->delta[k] + s * (m->delta[k + 1] - m->delta[k]);
+}
+
+/* The sine-dwell: three quarters of a sine, the hold, the last quarter, zero. */
+static double dwell_steer(const struct maneuver *m, double t)
+{
+    double T = 1 / m->freq, t_peak = 0.75 * T;
+    if (t < 0)
+        return 0;
+    if (t < t_peak)
+        return m->amplitude * sin(TWO_PI * m->freq * t);
+    if (t < t_peak + m->dwell)
+        return -m->amplitude;
+    if (t < T + m->dwell)
+        return m->amplitude * sin(TWO_PI * m->freq * (t - m->dwell));
+    return 0;
+}
+
+double maneuver_steer(const struct maneuver *m, double t)
+{
+    switch (m->kind) {
+    case MANEUVER_STEP:
+        return t >= 0 ? m->amplitude : 0;
+    case MANEUVER_RAMP:
+        if (t <= 0)
+            return 0;
+        return t < m->ramp_time ? m->amplitude * t / m->ramp_time : m->amplitude;
+    case MANEUVER_SINE:
+        return t <= 0 ? 0 : m->amplitude * sin(TWO_PI * m->freq * t);
+    case MANEUVER_SINE_DWELL:
+        return dwell_steer(m, t);
+    case MANEUVER_TABLE:
+        return table_steer(m, t);
+    default:
+        return 0;
+    }
+}
+
+double maneuver_steer_left(const struct maneuver *m, double t)
+{
+    /* Every shape but the step is continuous; the step only jumps at t = 0. */
+    if (m->kind == MANEUVER_STEP)
+        return t > 0 ? m->amplitude : 0;
+    return maneuver_steer(m, t);
+}
+
+static size_t push(double *out, size_t max, size_t n, double t, double t_end)
+{
+    if (t > 0 && t < t_end) {
+        if (n < max)
+            out[n] = t;
+        n++;
+    }
+    return n;
+}
+
+size_t maneuver_breakpoints(const struct maneuver *m, double t_end, double *out, size_t max)
+{
+    size_t n = 0;
+    switch (m->kind) {
+    case MANEUVER_RAMP:
+        n = push(out, max, n, m->ramp_time, t_end);
+        break;
+    case MANEUVER_SINE_DWELL: {
+        double T = 1 / m->freq;
+        n = push(out, max, n, 0.75 * T, t_end);
+        if (m->dwell > 0)
+            n = push(out, max, n, 0.75 * T + m->dwell, t_end);
+        n = push(out, max, n, T + m->dwell, t_end);
+        break;
+    }
+    case MANEUVER_TABLE:
+        for (size_t k = 0; k < m->n; k++)
+            n = push(out, max, n, m->t[k], t_end);
+        break;
+    default:
+        break;
+    }
+    return n;
+}
+
+double maneuver_end_time(const struct maneuver *m)
+{
+    switch (m->kind) {
+    case MANEUVER_RAMP:
+        return m->ramp_time;
+    case MANEUVER_SINE_DWELL:
+        return 1 / m->freq + m->dwell;
+    case MANEUVER_TABLE:
+        return m->n ? m->t[m->n - 1] : 0;
+    default:
+        return 0;
+    }
+}
+
+static const char *const kind_names[MANEUVER_KIND_COUNT] = {
+    [MANEUVER_STEP] = "step",
+    [MANEUVER_RAMP] = "ramp",
+    [MANEUVER_SINE] = "sine",
+    [MANEUVER_SINE_DWELL] = "sine-dwell",
+    [MANEUVER_TABLE] = "csv",
+};
+
+const char *maneuver_kind_name(enum maneuver_kind kind)
+{
+    if ((unsigned)kind >= MANEUVER_KIND_COUNT)
+        return NULL;
+    return kind_names[kind];
+}
+
+int maneuver_kind_from_name(const char *name)
+{
+    for (int k = 0; k < MANEUVER_TABLE; k++)
+        if (name && strcmp(name, kind_names[k]) == 0)
+            return k;
+    return -1;
+}
+
+/* ---- CSV table ---------------------------------------------------------- */
+
+static void say(char *why, size_t whylen, const char *msg)
+{
+    if (why && whylen)
+        snprintf(why, whylen, "%s", msg);
+}
+
+static int blank_or_comment(const char *s, size_t len)
+{
+    size_t i = 0;
+    while (i < len && isspace((unsigned char)s[i]))
+        i++;
+    return i == len || s[i] == '#';
+}
+
+/* Split one line (without its newline) into exactly two numbers.  Returns 0,
+ * 1 when the first field is not a number (a header candidate), 2 for any other
+ * fault, with `why` filled. */
+static int parse_row(const char *line, size_t len, double *t, double *d, char *why,
+                     size_t whylen)
+{
+    char buf[256];
+    if (len >= sizeof buf) {
+        say(why, whylen, "line is too long");
+        return 2;
+    }
+    memcpy(buf, line, len);
+    buf[len] = 0;
+    if (len && buf[len - 1] == '\r')
+        buf[len - 1] = 0;
+    char *comma = strchr(buf, ',');
+    if (!comma) {
+        say(why, whylen, "expected two comma-separated values: time (s), steer (deg)");
+        return numparse_double(buf, t) ? 1 : 2;
+    }
+    *comma = 0;
+    char *second = comma + 1;
+    int first_bad = numparse_double(buf, t) != RB_OK;
+    if (strchr(second, ',')) {
+        say(why, whylen, "expected two values: time (s), steer (deg), found more");
+        return first_bad ? 1 : 2;
+    }
+    if (first_bad) {
+        say(why, whylen, "the time is not a finite number");
+        return 1;
+    }
+    if (numparse_double(second, d)) {
+        say(why, whylen, "the steer angle is not a finite number");
+        return 2;
+    }
+    return 0;
+}
+
+enum rb_status maneuver_parse_csv(const char *text, struct maneuver *out, size_t *bad_line,
+                                  char *why, size_t whylen)
+{
+    size_t cap = 64, n = 0, line_no = 0;
+    int seen_row = 0;
+    double *t = malloc(cap * sizeof *t), *d = malloc(cap * sizeof *d);
+    enum rb_status st = RB_OK;
+    if (bad_line)
+        *bad_line = 0;
+    if (!t || !d) {
+        st = RB_ENOMEM;
+        goto fail;
+    }
+    for (const char *p = text; *p;) {
+        const char *e = strchr(p, '\n');
+        size_t len = e ? (size_t)(e - p) : strlen(p);
+        line_no++;
+        if (!blank_or_comment(p, len)) {
+            double tv = 0, dv = 0;
+            int r = parse_row(p, len, &tv, &dv, why, whylen);
+            if (r == 1 && !seen_row) {
+                seen_row = 1; /* the header */
+            } else if (r) {
+                st = RB_EPARSE;
+                goto fail_line;
+            } else {
+                seen_row = 1;
+                if (n && !(tv > t[n - 1])) {
+                    if (why && whylen)
+                        snprintf(why, whylen, "time %g s does not increase (previous row %g s)",
+                                 tv, t[n - 1]);
+                    st = RB_EINVAL;
+                    goto fail_line;
+                }
+                if (n == cap) {
+                    cap *= 2;
+                    double *nt = realloc(t, cap * sizeof *t);
+                    if (nt)
+                        t = nt;
+                    double *nd = nt ? realloc(d, cap * sizeof *d) : NULL;
+                    if (!nd) {
+                        st = RB_ENOMEM;
+                        goto fail;
+                    }
+                    d = nd;
+                }
+                t[n] = tv;
+                d[n] = dv * (M_PI / 180);
+                n++;
+            }
+        }
+        p = e ? e + 1 : p + len;
+    }
+    if (n < 2) {
+        say(why, whylen, "a steer table needs at least two rows of time (s), steer (deg)");
+        st = RB_EPARSE;
+        goto fail;
+    }
+    *out = (struct maneuver){.kind = MANEUVER_TABLE, .n = n, .t = t, .delta = d};
+    return RB_OK;
+fail_line:
+    if (bad_line)
+        *bad_line = line_no;
+fail:
+    free(t);
+    free(d);
+    return st;
+}

@@ -1,0 +1,592 @@
+#include "params.h"
+
+#include <errno.h>
+#include <ini.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "axle.h"
+#include "numparse.h"
+#include "vip.h"
+
+enum key_kind { KIND_NUMBER, KIND_DEG, KIND_POINT, KIND_LAYOUT };
+enum key_check { CHECK_ANY, CHECK_POSITIVE, CHECK_NONNEGATIVE, CHECK_CAMBER };
+
+#define ALL_LAYOUTS 0u
+#define L_SWING     (1u << SUSP_SWING_ARM)
+#define L_DW        (1u << SUSP_DOUBLE_WISHBONE)
+#define L_MP        (1u << SUSP_MACPHERSON)
+
+struct keydef {
+    struct params_key doc; /* section, name, unit, what, need */
+    enum key_kind kind;
+    enum key_check check;
+    bool required;
+    unsigned layouts; /* hardpoints: the layouts that use them */
+    size_t offset;    /* into struct vehicle or struct axle_params */
+};
+
+#define VOFF(f) offsetof(struct vehicle, f)
+#define AOFF(f) offsetof(struct axle_params, f)
+
+/* clang-format off */
+static const struct keydef vehicle_keys[] = {
+    {{"vehicle", "m", "kg", "total mass", "required"},
+     KIND_NUMBER, CHECK_POSITIVE, true, 0, VOFF(m)},
+    {{"vehicle", "h", "m", "height of G above the road", "required"},
+     KIND_NUMBER, CHECK_POSITIVE, true, 0, VOFF(h)},
+    {{"vehicle", "a1", "m", "G to the front axle", "required"},
+     KIND_NUMBER, CHECK_POSITIVE, true, 0, VOFF(a1)},
+    {{"vehicle", "a2", "m", "G to the rear axle", "required"},
+     KIND_NUMBER, CHECK_POSITIVE, true, 0, VOFF(a2)},
+    {{"vehicle", "Jx", "kg m^2", "roll moment of inertia about G", "required"},
+     KIND_NUMBER, CHECK_POSITIVE, true, 0, VOFF(Jx)},
+    {{"vehicle", "Jy", "kg m^2", "pitch moment of inertia about G", "required"},
+     KIND_NUMBER, CHECK_POSITIVE, true, 0, VOFF(Jy)},
+    {{"vehicle", "Jz", "kg m^2", "yaw moment of inertia about G", "required"},
+     KIND_NUMBER, CHECK_POSITIVE, true, 0, VOFF(Jz)},
+    {{"vehicle", "Jzx", "kg m^2",
+      "product of inertia (entry -Jzx, eq. 9.31)", "optional, default 0"},
+     KIND_NUMBER, CHECK_ANY, false, 0, VOFF(Jzx)},
+};
+/* clang-format on */
+
+/* clang-format off */
+static const struct keydef axle_keys[] = {
+    {{"axle", "suspension", "", "swing-arm, double-wishbone or macpherson", "required"},
+     KIND_LAYOUT, CHECK_ANY, true, 0, AOFF(layout)},
+    {{"axle", "t", "m", "track", "required"},
+     KIND_NUMBER, CHECK_POSITIVE, true, 0, AOFF(t)},
+    {{"axle", "tyre_radius", "m", "rigid tyre radius", "required"},
+     KIND_NUMBER, CHECK_POSITIVE, true, 0, AOFF(tyre_radius)},
+    {{"axle", "static_camber_deg", "deg",
+      "camber at rest, top outward +, |value| < 45", "optional, default 0"},
+     KIND_DEG, CHECK_CAMBER, false, 0, AOFF(static_camber)},
+    {{"axle", "pivot", "y, z in m", "swing arm pivot on the body", "required for swing-arm"},
+     KIND_POINT, CHECK_ANY, true, L_SWING, AOFF(pivot)},
+    {{"axle", "lower_inner", "y, z in m",
+      "lower arm pivot on the body", "required for double-wishbone, macpherson"},
+     KIND_POINT, CHECK_ANY, true, L_DW | L_MP, AOFF(lower_inner)},
+    {{"axle", "lower_outer", "y, z in m",
+      "lower arm ball joint on the carrier", "required for double-wishbone, macpherson"},
+     KIND_POINT, CHECK_ANY, true, L_DW | L_MP, AOFF(lower_outer)},
+    {{"axle", "upper_inner", "y, z in m",
+      "upper arm pivot on the body", "required for double-wishbone"},
+     KIND_POINT, CHECK_ANY, true, L_DW, AOFF(upper_inner)},
+    {{"axle", "upper_outer", "y, z in m",
+      "upper arm ball joint on the carrier", "required for double-wishbone"},
+     KIND_POINT, CHECK_ANY, true, L_DW, AOFF(upper_outer)},
+    {{"axle", "strut_top", "y, z in m", "strut top mount on the body", "required for macpherson"},
+     KIND_POINT, CHECK_ANY, true, L_MP, AOFF(strut_top)},
+    {{"axle", "strut_lower", "y, z in m",
+      "a carrier point on the strut's sliding axis", "required for macpherson"},
+     KIND_POINT, CHECK_ANY, true, L_MP, AOFF(strut_lower)},
+    {{"axle", "k_phi", "N m/rad", "roll stiffness", "required"},
+     KIND_NUMBER, CHECK_POSITIVE, true, 0, AOFF(k_phi)},
+    {{"axle", "c_phi", "N m s/rad", "roll damping", "optional, default 0"},
+     KIND_NUMBER, CHECK_NONNEGATIVE, false, 0, AOFF(c_phi)},
+    {{"axle", "C", "N/rad", "axle cornering stiffness", "required"},
+     KIND_NUMBER, CHECK_POSITIVE, true, 0, AOFF(C)},
+    {{"axle", "C_gamma", "N/rad", "axle camber stiffness", "optional, default 0"},
+     KIND_NUMBER, CHECK_NONNEGATIVE, false, 0, AOFF(C_gamma)},
+    {{"axle", "k", "N/m", "vertical stiffness (eq. 9.44)", "required"},
+     KIND_NUMBER, CHECK_POSITIVE, true, 0, AOFF(k)},
+    {{"axle", "c", "N s/m", "vertical damping (eq. 9.44)", "optional, default 0"},
+     KIND_NUMBER, CHECK_NONNEGATIVE, false, 0, AOFF(c)},
+    {{"axle", "m_unsprung", "kg", "unsprung mass of the axle", "optional, default 0"},
+     KIND_NUMBER, CHECK_NONNEGATIVE, false, 0, AOFF(m_unsprung)},
+};
+/* clang-format on */
+
+#define NV    (sizeof(vehicle_keys) / sizeof(vehicle_keys[0]))
+#define NA    (sizeof(axle_keys) / sizeof(axle_keys[0]))
+#define NKEYS (NV + NA)
+
+static const char *const section_names[3] = {"vehicle", "front", "rear"};
+
+const struct params_key *params_key(size_t i)
+{
+    if (i < NV)
+        return &vehicle_keys[i].doc;
+    if (i < NV + NA)
+        return &axle_keys[i - NV].doc;
+    return NULL;
+}
+
+/* ---- loading ---------------------------------------------------------------------- */
+
+#define VALUE_MAX (INI_MAX_LINE + 1)
+
+struct slot {
+    int line; /* 0: not seen */
+    char value[VALUE_MAX];
+};
+
+struct parse {
+    const char *path;
+    FILE *f;
+    int line;
+    int section_line[3];
+    struct slot slots[3][NV > NA ? NV : NA];
+    int err_line; /* 0: no error yet */
+    enum rb_status err_status;
+    char err[512];
+};
+
+/* Keep the error of the lowest line: every check can report, the first one wins. */
+__attribute__((format(printf, 4, 5))) static void set_err(struct parse *p, int line,
+                                                          enum rb_status st, const char *fmt, ...)
+{
+    if (p->err_line && line >= p->err_line)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(p->err, sizeof p->err, fmt, ap);
+    va_end(ap);
+    p->err_line = line;
+    p->err_status = st;
+}
+
+static int section_index(const char *name)
+{
+    for (int i = 0; i < 3; i++)
+        if (strcmp(name, section_names[i]) == 0)
+            return i;
+    return -1;
+}
+
+static const struct keydef *keys_of(int section, size_t *n)
+{
+    *n = section == 0 ? NV : NA;
+    return section == 0 ? vehicle_keys : axle_keys;
+}
+
+/* fgets that counts lines, refuses over-long ones, strips leading blanks (so an indented
+ * line is not taken as a continuation line) and notes where each section starts. */
+static char *reader(char *str, int num, void *stream)
+{
+    struct parse *p = stream;
+    if (!fgets(str, num, p->f))
+        return NULL;
+    p->line++;
+    size_t len = strlen(str);
+    if ((len == 0 || str[len - 1] != '\n') && !feof(p->f)) {
+        /* fgets stopped early: either the buffer is full or a NUL byte hid the rest */
+        bool full = (int)len >= num - 1;
+        int c;
+        while ((c = fgetc(p->f)) != EOF && c != '\n')
+            ;
+        if (full)
+            set_err(p, p->line, RB_EPARSE, "line longer than %d characters", num - 2);
+        else
+            set_err(p, p->line, RB_EPARSE, "a NUL byte in the line (is this a text file?)");
+    }
+    char *s = str;
+    if (p->line == 1 && memcmp(s, "\xEF\xBB\xBF", 3) == 0)
+        s += 3; /* a UTF-8 byte order mark */
+    while (*s == ' ' || *s == '\t')
+        s++;
+    if (s != str)
+        memmove(str, s, strlen(s) + 1);
+    if (str[0] == '[') {
+        char name[64];
+        size_t i = 0;
+        for (s = str + 1; *s && *s != ']' && i + 1 < sizeof name; s++)
+            name[i++] = *s;
+        name[i] = 0;
+        int idx = section_index(name);
+        if (idx >= 0 && !p->section_line[idx])
+            p->section_line[idx] = p->line;
+    }
+    return str;
+}
+
+static bool same_ignoring_case(const char *a, const char *b)
+{
+    for (; *a && *b; a++, b++)
+        if ((*a | 32) != (*b | 32))
+            return false;
+    return *a == *b;
+}
+
+static int handler(void *user, const char *section, const char *name, const char *value)
+{
+    struct parse *p = user;
+    int s = section_index(section);
+    if (!*section) {
+        set_err(p, p->line, RB_EPARSE, "key '%s' outside any section", name);
+        return 1;
+    }
+    if (s < 0) {
+        set_err(p, p->line, RB_EPARSE,
+                "unknown section [%s] (sections are [vehicle], [front], [rear])", section);
+        return 1;
+    }
+    size_t n;
+    const struct keydef *k = keys_of(s, &n);
+    for (size_t i = 0; i < n; i++) {
+        if (strcmp(k[i].doc.name, name) != 0)
+            continue;
+        struct slot *sl = &p->slots[s][i];
+        if (sl->line) {
+            set_err(p, p->line, RB_EPARSE, "duplicate key '%s' in [%s] (first at line %d)", name,
+                    section, sl->line);
+            return 1;
+        }
+        sl->line = p->line;
+        snprintf(sl->value, sizeof sl->value, "%s", value);
+        return 1;
+    }
+    for (size_t i = 0; i < n; i++)
+        if (same_ignoring_case(k[i].doc.name, name)) {
+            set_err(p, p->line, RB_EPARSE,
+                    "unknown key '%s' in [%s] (keys are case-sensitive: did you mean '%s'?)", name,
+                    section, k[i].doc.name);
+            return 1;
+        }
+    set_err(p, p->line, RB_EPARSE, "unknown key '%s' in [%s] (see 'rollab vehicle --help')", name,
+            section);
+    return 1;
+}
+
+static void number_error(struct parse *p, int line, const char *sec, const char *key,
+                         const char *text, enum rb_status st)
+{
+    set_err(p, line, RB_EINVAL, "[%s] %s: '%.40s' is not %s", sec, key, text,
+            st == RB_ERANGE ? "a finite number" : "a number");
+}
+
+/* Parse one seen value into its field; returns false after recording an error. */
+static bool parse_value(struct parse *p, int s, const struct keydef *k, const struct slot *sl,
+                        void *base)
+{
+    const char *sec = section_names[s];
+    double *field = (double *)((char *)base + k->offset);
+    double x;
+    enum rb_status st;
+
+    switch (k->kind) {
+    case KIND_LAYOUT: {
+        int l = vehicle_layout_from_name(sl->value);
+        if (l < 0) {
+            set_err(p, sl->line, RB_EINVAL,
+                    "[%s] suspension: '%.40s' is not one of swing-arm, double-wishbone, "
+                    "macpherson",
+                    sec, sl->value);
+            return false;
+        }
+        *(enum susp_layout *)((char *)base + k->offset) = (enum susp_layout)l;
+        return true;
+    }
+    case KIND_POINT: {
+        double v[2];
+        size_t bad;
+        st = numparse_list(sl->value, v, 2, &bad);
+        if (st == RB_EINVAL) {
+            set_err(p, sl->line, RB_EINVAL, "[%s] %s: expected two numbers 'y, z' (m), got '%.40s'",
+                    sec, k->doc.name, sl->value);
+            return false;
+        }
+        if (st) {
+            set_err(p, sl->line, RB_EINVAL, "[%s] %s: %s value of '%.40s' is not %s", sec,
+                    k->doc.name, bad == 0 ? "the y" : "the z", sl->value,
+                    st == RB_ERANGE ? "a finite number" : "a number");
+            return false;
+        }
+        *(struct point2 *)((char *)base + k->offset) = (struct point2){v[0], v[1]};
+        return true;
+    }
+    case KIND_NUMBER:
+    case KIND_DEG:
+        st = numparse_double(sl->value, &x);
+        if (st) {
+            number_error(p, sl->line, sec, k->doc.name, sl->value, st);
+            return false;
+        }
+        if ((k->check == CHECK_POSITIVE && !(x > 0)) ||
+            (k->check == CHECK_NONNEGATIVE && !(x >= 0)) ||
+            (k->check == CHECK_CAMBER && !(fabs(x) < 45))) {
+            set_err(p, sl->line, RB_EINVAL, "[%s] %s = %.40s: %s must be %s (%s)", sec, k->doc.name,
+                    sl->value, k->doc.what,
+                    k->check == CHECK_POSITIVE      ? "greater than 0"
+                    : k->check == CHECK_NONNEGATIVE ? "0 or more"
+                                                    : "between -45 and 45",
+                    k->doc.unit);
+            return false;
+        }
+        *field = k->kind == KIND_DEG ? x * M_PI / 180 : x;
+        return true;
+    }
+    return false;
+}
+
+static const char *linkage_reason(enum rb_status st)
+{
+    switch (st) {
+    case RB_ENOSOLUTION:
+        return "a link cannot reach, a link has zero length, or C is right above the contact";
+    case RB_ERANGE: return "the linkage locks up (a toggle position or end of travel)";
+    case RB_EDIVERGE: return "the linkage solver does not converge";
+    default: return rb_strerror(st);
+    }
+}
+
+static void check_axle(struct parse *p, int s, const struct axle_params *a)
+{
+    struct axle_first_order fo;
+    int line = p->slots[s][0].line; /* the suspension key */
+    enum rb_status st = axle_first_order(a, &fo);
+    if (st) {
+        set_err(p, line, RB_ENOSOLUTION, "[%s] the hardpoints make an impossible linkage: %s",
+                section_names[s], linkage_reason(st));
+        return;
+    }
+    for (int sign = -1; sign <= 1; sign += 2) {
+        struct axle_pose_in in = {.phi = sign * PARAMS_CHECK_ROLL_DEG * M_PI / 180};
+        struct axle_pose pose;
+        st = axle_pose(a, &in, &pose);
+        if (st) {
+            set_err(p, line, RB_ENOSOLUTION,
+                    "[%s] the hardpoints make an impossible linkage: it cannot follow %+g deg "
+                    "of roll (%s)",
+                    section_names[s], sign * PARAMS_CHECK_ROLL_DEG, linkage_reason(st));
+            return;
+        }
+    }
+}
+
+static void build(struct parse *p, struct vehicle *v)
+{
+    int last = p->line > 0 ? p->line : 1;
+
+    for (int s = 0; s < 3; s++) {
+        size_t n;
+        const struct keydef *k = keys_of(s, &n);
+        void *base = s == 0 ? (void *)v : s == 1 ? (void *)&v->front : (void *)&v->rear;
+        int layout = -1;
+        bool ok = true;
+
+        if (s > 0) { /* the layout first: it says which hardpoints belong */
+            if (p->slots[s][0].line && parse_value(p, s, &k[0], &p->slots[s][0], base))
+                layout = (int)((struct axle_params *)base)->layout;
+        }
+        for (size_t i = 0; i < n; i++) {
+            const struct slot *sl = &p->slots[s][i];
+            bool used = !k[i].layouts || (layout >= 0 && (k[i].layouts & (1u << layout)));
+            if (k[i].kind == KIND_LAYOUT) {
+                ok &= layout >= 0;
+                if (!sl->line) {
+                    set_err(p, p->section_line[s] ? p->section_line[s] : last, RB_EPARSE,
+                            "missing required key 'suspension' in [%s]", section_names[s]);
+                    ok = false;
+                }
+                continue;
+            }
+            if (sl->line && k[i].layouts && layout >= 0 && !used) {
+                set_err(p, sl->line, RB_EPARSE, "[%s] %s: not a hardpoint of a %s suspension",
+                        section_names[s], k[i].doc.name, vehicle_layout_name(layout));
+                ok = false;
+                continue;
+            }
+            if (sl->line) {
+                ok &= parse_value(p, s, &k[i], sl, base);
+            } else if (k[i].required && (used || layout < 0)) {
+                if (k[i].layouts && layout < 0)
+                    continue; /* unknown layout: its error is already there */
+                if (p->section_line[s])
+                    set_err(p, p->section_line[s], RB_EPARSE, "missing required key '%s' in [%s]",
+                            k[i].doc.name, section_names[s]);
+                else
+                    set_err(p, last, RB_EPARSE, "missing section [%s] (needs key '%s')",
+                            section_names[s], k[i].doc.name);
+                ok = false;
+            }
+        }
+        if (s > 0 && ok)
+            check_axle(p, s, (const struct axle_params *)base);
+    }
+    if (p->err_line)
+        return;
+    struct vip r;
+    enum rb_status st = vip_compute(v, &r);
+    int hline = p->slots[0][1].line;
+    if (st) {
+        set_err(p, hline, st, "[vehicle] %s", rb_strerror(st));
+    } else if (!(r.k_e > 0)) {
+        set_err(p, hline, RB_EUNSTABLE,
+                "the car is statically unstable in roll: k_phi (front + rear) = %g N m/rad is "
+                "not above m g (h - d) = %g N m/rad",
+                r.k_phi, v->m * VEHICLE_G * r.H);
+    }
+}
+
+enum rb_status params_load(const char *path, struct vehicle *out, char *err, size_t errsz)
+{
+    struct parse *p = calloc(1, sizeof *p);
+    struct vehicle v = {0};
+    enum rb_status st = RB_OK;
+
+    if (!p) {
+        snprintf(err, errsz, "%s: out of memory", path);
+        return RB_ENOMEM;
+    }
+    p->path = path;
+    p->f = fopen(path, "r");
+    if (!p->f) {
+        snprintf(err, errsz, "%s: cannot open: %s", path, strerror(errno));
+        free(p);
+        return RB_EIO;
+    }
+    int ret = ini_parse_stream(reader, p, handler, p);
+    bool read_error = ferror(p->f);
+    fclose(p->f);
+    if (read_error) {
+        snprintf(err, errsz, "%s: read error", path);
+        free(p);
+        return RB_EIO;
+    }
+    if (ret > 0)
+        set_err(p, ret, RB_EPARSE, "syntax error (expected '[section]' or 'key = value')");
+    else if (ret < 0)
+        set_err(p, 1, RB_ENOMEM, "out of memory");
+    if (!p->err_line)
+        build(p, &v);
+    if (p->err_line) {
+        snprintf(err, errsz, "%s:%d: %s", path, p->err_line, p->err);
+        st = p->err_status;
+    } else {
+        v.name = "vehicle from a parameter file";
+        *out = v;
+    }
+    free(p);
+    return st;
+}
+
+/* ---- dumping ---------------------------------------------------------------------- */
+
+struct sink {
+    char *buf;
+    size_t size, len;
+};
+
+__attribute__((format(printf, 2, 3))) static void put(struct sink *s, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    size_t room = s->len < s->size ? s->size - s->len : 0;
+    int n = vsnprintf(room ? s->buf + s->len : NULL, room, fmt, ap);
+    va_end(ap);
+    if (n > 0)
+        s->len += (size_t)n;
+}
+
+/* The shortest "%.*g" that strtod reads back as exactly x; written without an exponent
+ * when the value is of a size people write that way (1250, not 1.25e+03). */
+static void shortest(double x, char out[40])
+{
+    for (int prec = 1; prec <= 17; prec++) {
+        snprintf(out, 40, "%.*g", prec, x);
+        if (strtod(out, NULL) == x)
+            break;
+    }
+    if (strchr(out, 'e') && fabs(x) >= 1e-4 && fabs(x) < 1e15) {
+        char f[40];
+        for (int dec = 0; dec <= 20; dec++) {
+            snprintf(f, sizeof f, "%.*f", dec, x);
+            if (strtod(f, NULL) == x) {
+                memcpy(out, f, strlen(f) + 1);
+                return;
+            }
+        }
+    }
+}
+
+/* The shortest number of degrees that the loader turns back into exactly rad.  Not every
+ * double is the image of a decimal number of degrees; then the dump says the value the
+ * 17-digit form loads to, so that what it prints is a fixed point of load and dump. */
+static double load_deg(const char *s)
+{
+    return strtod(s, NULL) * M_PI / 180;
+}
+
+static void shortest_deg(double rad, char out[40])
+{
+    double deg = rad * 180 / M_PI, target = rad;
+    char full[40];
+    snprintf(full, sizeof full, "%.17g", deg);
+    for (int pass = 0; pass < 2; pass++) {
+        for (int prec = 1; prec <= 17; prec++) {
+            snprintf(out, 40, "%.*g", prec, deg);
+            if (load_deg(out) == target)
+                return;
+        }
+        target = load_deg(full);
+    }
+    memcpy(out, full, strlen(full) + 1);
+}
+
+static void dump_key(struct sink *s, const struct keydef *k, const void *base)
+{
+    char a[40], b[40];
+    const double *field = (const double *)((const char *)base + k->offset);
+
+    if (k->doc.unit[0])
+        put(s, "# %s (%s)\n", k->doc.what, k->doc.unit);
+    else
+        put(s, "# %s\n", k->doc.what);
+    switch (k->kind) {
+    case KIND_LAYOUT:
+        put(s, "%s = %s\n", k->doc.name,
+            vehicle_layout_name(*(const enum susp_layout *)((const char *)base + k->offset)));
+        break;
+    case KIND_POINT: {
+        const struct point2 *pt = (const struct point2 *)((const char *)base + k->offset);
+        shortest(pt->y, a);
+        shortest(pt->z, b);
+        put(s, "%s = %s, %s\n", k->doc.name, a, b);
+        break;
+    }
+    case KIND_DEG:
+        shortest_deg(*field, a);
+        put(s, "%s = %s\n", k->doc.name, a);
+        break;
+    case KIND_NUMBER:
+        shortest(*field, a);
+        put(s, "%s = %s\n", k->doc.name, a);
+        break;
+    }
+}
+
+size_t params_dump(const struct vehicle *v, char *buf, size_t size)
+{
+    struct sink s = {buf, size, 0};
+    if (size)
+        buf[0] = 0;
+    put(&s, "# rollab vehicle parameter file (INI).  SI units (m, kg, N, s, rad); keys\n"
+            "# ending in _deg are degrees.  Hardpoints are \"y, z\" in metres for the LEFT\n"
+            "# wheel, body frame at rest: y left of the centre line, z above the road; the\n"
+            "# right wheel mirrors them.  'rollab vehicle --help' describes every key.\n"
+            "#\n"
+            "# rollab's built-in car (used when no --vehicle FILE is given) is a compact\n"
+            "# front-engined five-door of the chapter's class: about 1250 kg, 2.6 m\n"
+            "# wheelbase, MacPherson struts in front, double wishbones at the rear.  Its\n"
+            "# inertias and stiffnesses are typical of published data for such cars, not\n"
+            "# measurements of one model; its hardpoints give no-roll centres of a few\n"
+            "# centimetres (model/vehicle.c).\n");
+    put(&s, "\n[vehicle]\n");
+    for (size_t i = 0; i < NV; i++)
+        dump_key(&s, &vehicle_keys[i], v);
+    for (int j = 0; j < 2; j++) {
+        const struct axle_params *a = j == 0 ? &v->front : &v->rear;
+        put(&s, "\n[%s]\n", j == 0 ? "front" : "rear");
+        for (size_t i = 0; i < NA; i++) {
+            if (axle_keys[i].layouts && !(axle_keys[i].layouts & (1u << a->layout)))
+                continue;
+            dump_key(&s, &axle_keys[i], a);
+        }
+    }
+    return s.len;
+}

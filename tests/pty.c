@@ -1,0 +1,369 @@
+#include "pty.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/ioctl.h>
+#include <sys/wait.h>
+#include <termios.h>
+#include <time.h>
+#include <unistd.h>
+#include <vterm.h>
+
+/* glibc declares forkpty() in <pty.h>, which -Itests shadows with this harness's
+ * own pty.h; the prototype is the libutil one. */
+extern int forkpty(int *amaster, char *name, const struct termios *termp,
+                   const struct winsize *winp);
+
+#ifndef ROLLAB_BIN
+#define ROLLAB_BIN "build/rollab"
+#endif
+
+struct pty_term {
+    pid_t pid;
+    int fd;
+    int rows, cols;
+    VTerm *vt;
+    VTermScreen *screen;
+    bool altscreen, cursor_visible, eof, exited;
+    int status;
+};
+
+static int on_termprop(VTermProp prop, VTermValue *val, void *user)
+{
+    struct pty_term *t = user;
+    if (prop == VTERM_PROP_ALTSCREEN)
+        t->altscreen = val->boolean;
+    else if (prop == VTERM_PROP_CURSORVISIBLE)
+        t->cursor_visible = val->boolean;
+    return 1;
+}
+
+static const VTermScreenCallbacks callbacks = {.settermprop = on_termprop};
+
+static long now_ms(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec * 1000L + ts.tv_nsec / 1000000L;
+}
+
+struct pty_term *pty_open(const char *const *args, const char *const *env, int cols, int rows)
+{
+    struct pty_term *t = calloc(1, sizeof *t);
+    if (!t)
+        return NULL;
+    t->rows = rows;
+    t->cols = cols;
+    t->cursor_visible = true;
+    struct winsize ws = {.ws_row = (unsigned short)rows, .ws_col = (unsigned short)cols};
+    /* a sane cooked terminal, as a shell would leave it */
+    struct termios tio;
+    memset(&tio, 0, sizeof tio);
+    tio.c_iflag = ICRNL | IXON | IUTF8;
+    tio.c_oflag = OPOST | ONLCR;
+    tio.c_cflag = CS8 | CREAD;
+    tio.c_lflag = ISIG | ICANON | ECHO | ECHOE | ECHOK | IEXTEN;
+    tio.c_cc[VINTR] = 3;
+    tio.c_cc[VQUIT] = 28;
+    tio.c_cc[VERASE] = 127;
+    tio.c_cc[VKILL] = 21;
+    tio.c_cc[VEOF] = 4;
+    tio.c_cc[VMIN] = 1;
+    cfsetispeed(&tio, B38400);
+    cfsetospeed(&tio, B38400);
+    t->pid = forkpty(&t->fd, NULL, &tio, &ws);
+    if (t->pid < 0) {
+        free(t);
+        return NULL;
+    }
+    if (t->pid == 0) {
+        setenv("TERM", "xterm-256color", 1);
+        unsetenv("NO_COLOR");
+        for (const char *const *e = env; e && *e; e++)
+            putenv((char *)*e);
+        size_t n = 0;
+        while (args && args[n])
+            n++;
+        char **argv = calloc(n + 2, sizeof *argv);
+        if (!argv)
+            _exit(127);
+        argv[0] = (char *)ROLLAB_BIN;
+        for (size_t i = 0; i < n; i++)
+            argv[i + 1] = (char *)args[i];
+        execv(ROLLAB_BIN, argv);
+        _exit(127);
+    }
+    fcntl(t->fd, F_SETFL, fcntl(t->fd, F_GETFL) | O_NONBLOCK);
+    t->vt = vterm_new(rows, cols);
+    vterm_set_utf8(t->vt, 1);
+    t->screen = vterm_obtain_screen(t->vt);
+    vterm_screen_enable_altscreen(t->screen, 1);
+    vterm_screen_set_callbacks(t->screen, &callbacks, t);
+    vterm_screen_reset(t->screen, 1);
+    return t;
+}
+
+int pty_send(struct pty_term *t, const char *bytes)
+{
+    size_t n = strlen(bytes), done = 0;
+    while (done < n) {
+        ssize_t w = write(t->fd, bytes + done, n - done);
+        if (w < 0) {
+            if (errno == EAGAIN || errno == EINTR) {
+                struct pollfd p = {.fd = t->fd, .events = POLLOUT};
+                poll(&p, 1, 100);
+                continue;
+            }
+            return -1;
+        }
+        done += (size_t)w;
+    }
+    return 0;
+}
+
+int pty_pump(struct pty_term *t, int timeout_ms)
+{
+    if (t->eof)
+        return -1;
+    struct pollfd p = {.fd = t->fd, .events = POLLIN};
+    int r = poll(&p, 1, timeout_ms);
+    if (r <= 0)
+        return 0;
+    int total = 0;
+    for (;;) {
+        char buf[8192];
+        ssize_t n = read(t->fd, buf, sizeof buf);
+        if (n > 0) {
+            vterm_input_write(t->vt, buf, (size_t)n);
+            total += (int)n;
+            continue;
+        }
+        if (n < 0 && (errno == EAGAIN || errno == EINTR))
+            break;
+        t->eof = true; /* EIO: the program closed its side */
+        return total ? total : -1;
+    }
+    /* answers to the program's queries (cursor position, ...) go back to it */
+    char out[256];
+    size_t on;
+    while ((on = vterm_output_read(t->vt, out, sizeof out)) > 0)
+        if (write(t->fd, out, on) < 0)
+            break;
+    return total;
+}
+
+bool pty_wait_text(struct pty_term *t, const char *text, int timeout_ms)
+{
+    long end = now_ms() + timeout_ms;
+    for (;;) {
+        if (pty_has(t, text))
+            return true;
+        long left = end - now_ms();
+        if (left <= 0)
+            return false;
+        if (pty_pump(t, (int)(left < 50 ? left : 50)) < 0)
+            return pty_has(t, text);
+    }
+}
+
+void pty_settle(struct pty_term *t, int quiet_ms, int max_ms)
+{
+    long end = now_ms() + max_ms;
+    while (now_ms() < end) {
+        int n = pty_pump(t, quiet_ms);
+        if (n <= 0)
+            return;
+    }
+}
+
+static size_t put_utf8(char *dst, uint32_t c)
+{
+    if (c < 0x80) {
+        dst[0] = (char)c;
+        return 1;
+    }
+    if (c < 0x800) {
+        dst[0] = (char)(0xC0 | (c >> 6));
+        dst[1] = (char)(0x80 | (c & 0x3F));
+        return 2;
+    }
+    if (c < 0x10000) {
+        dst[0] = (char)(0xE0 | (c >> 12));
+        dst[1] = (char)(0x80 | ((c >> 6) & 0x3F));
+        dst[2] = (char)(0x80 | (c & 0x3F));
+        return 3;
+    }
+    dst[0] = (char)(0xF0 | (c >> 18));
+    dst[1] = (char)(0x80 | ((c >> 12) & 0x3F));
+    dst[2] = (char)(0x80 | ((c >> 6) & 0x3F));
+    dst[3] = (char)(0x80 | (c & 0x3F));
+    return 4;
+}
+
+const char *pty_row(const struct pty_term *t, int row, char *buf, size_t size)
+{
+    size_t len = 0;
+    buf[0] = '\0';
+    for (int col = 0; col < t->cols; col++) {
+        VTermScreenCell cell;
+        VTermPos pos = {.row = row, .col = col};
+        if (!vterm_screen_get_cell(t->screen, pos, &cell))
+            continue;
+        if (cell.width == 0) /* the right half of a wide character */
+            continue;
+        if (!cell.chars[0]) {
+            if (len + 2 < size)
+                buf[len++] = ' ';
+            continue;
+        }
+        for (int k = 0; k < VTERM_MAX_CHARS_PER_CELL && cell.chars[k]; k++)
+            if (len + 5 < size)
+                len += put_utf8(buf + len, cell.chars[k]);
+    }
+    while (len && buf[len - 1] == ' ')
+        len--;
+    buf[len] = '\0';
+    return buf;
+}
+
+char *pty_screen(const struct pty_term *t)
+{
+    size_t cap = (size_t)t->rows * ((size_t)t->cols * 4 * 6 + 2) + 1;
+    char *s = malloc(cap), *row = malloc((size_t)t->cols * 24 + 8);
+    if (!s || !row) {
+        free(s);
+        free(row);
+        return NULL;
+    }
+    size_t len = 0;
+    for (int r = 0; r < t->rows; r++) {
+        pty_row(t, r, row, (size_t)t->cols * 24 + 8);
+        size_t n = strlen(row);
+        memcpy(s + len, row, n);
+        len += n;
+        s[len++] = '\n';
+    }
+    s[len] = '\0';
+    free(row);
+    return s;
+}
+
+bool pty_has(const struct pty_term *t, const char *text)
+{
+    return pty_find_row(t, text) >= 0;
+}
+
+int pty_find_row(const struct pty_term *t, const char *text)
+{
+    size_t size = (size_t)t->cols * 24 + 8;
+    char *row = malloc(size);
+    if (!row)
+        return -1;
+    int found = -1;
+    for (int r = 0; r < t->rows && found < 0; r++)
+        if (strstr(pty_row(t, r, row, size), text))
+            found = r;
+    free(row);
+    return found;
+}
+
+int pty_resize(struct pty_term *t, int cols, int rows)
+{
+    struct winsize ws = {.ws_row = (unsigned short)rows, .ws_col = (unsigned short)cols};
+    if (ioctl(t->fd, TIOCSWINSZ, &ws) != 0)
+        return -1;
+    t->rows = rows;
+    t->cols = cols;
+    vterm_set_size(t->vt, rows, cols);
+    return 0;
+}
+
+bool pty_any_colour(const struct pty_term *t)
+{
+    for (int r = 0; r < t->rows; r++)
+        for (int c = 0; c < t->cols; c++) {
+            VTermScreenCell cell;
+            VTermPos pos = {.row = r, .col = c};
+            if (vterm_screen_get_cell(t->screen, pos, &cell) &&
+                (!VTERM_COLOR_IS_DEFAULT_FG(&cell.fg) || !VTERM_COLOR_IS_DEFAULT_BG(&cell.bg)))
+                return true;
+        }
+    return false;
+}
+
+bool pty_any_non_ascii(const struct pty_term *t)
+{
+    for (int r = 0; r < t->rows; r++)
+        for (int c = 0; c < t->cols; c++) {
+            VTermScreenCell cell;
+            VTermPos pos = {.row = r, .col = c};
+            if (vterm_screen_get_cell(t->screen, pos, &cell))
+                for (int k = 0; k < VTERM_MAX_CHARS_PER_CELL && cell.chars[k]; k++)
+                    if (cell.chars[k] >= 0x80)
+                        return true;
+        }
+    return false;
+}
+
+bool pty_altscreen(const struct pty_term *t)
+{
+    return t->altscreen;
+}
+
+bool pty_cursor_visible(const struct pty_term *t)
+{
+    return t->cursor_visible;
+}
+
+bool pty_tty_sane(const struct pty_term *t)
+{
+    struct termios tio;
+    if (tcgetattr(t->fd, &tio) != 0)
+        return false;
+    return (tio.c_lflag & ICANON) && (tio.c_lflag & ECHO);
+}
+
+int pty_kill(struct pty_term *t, int sig)
+{
+    return kill(t->pid, sig);
+}
+
+int pty_wait_exit(struct pty_term *t, int timeout_ms)
+{
+    if (t->exited)
+        return t->status;
+    long end = now_ms() + timeout_ms;
+    for (;;) {
+        int st;
+        pid_t r = waitpid(t->pid, &st, WNOHANG);
+        if (r == t->pid) {
+            t->exited = true;
+            t->status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+            pty_pump(t, 10); /* the last bytes (the terminal restored) */
+            return t->status;
+        }
+        if (now_ms() >= end)
+            return -1;
+        pty_pump(t, 20);
+    }
+}
+
+int pty_close(struct pty_term *t, int timeout_ms)
+{
+    int st = pty_wait_exit(t, timeout_ms);
+    if (st < 0) {
+        kill(t->pid, SIGKILL);
+        int raw;
+        waitpid(t->pid, &raw, 0);
+        st = 128 + SIGKILL;
+    }
+    close(t->fd);
+    vterm_free(t->vt);
+    free(t);
+    return st;
+}

@@ -1,0 +1,62 @@
+/* pty.h - run the real rollab binary in a pseudo-terminal and read its screen
+ * the way a person would: the output is fed to libvterm, which keeps the
+ * character grid, the attributes and the terminal modes (alternate screen,
+ * cursor visibility).
+ *
+ *   struct pty_term *t = pty_open(args, env, 120, 40);
+ *   pty_wait_text(t, "Lesson 1", 3000);
+ *   pty_send(t, "n");
+ *   ...
+ *   int status = pty_close(t, 3000);
+ *
+ * Timeouts are only upper bounds for waiting on a slow machine: nothing is
+ * asserted on time here (the benchmark measures time).
+ */
+#ifndef ROLLAB_TEST_PTY_H
+#define ROLLAB_TEST_PTY_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+struct pty_term;
+
+/* Start ROLLAB_BIN with args (NULL-terminated, without the program name) and
+ * extra environment ("NAME=value"; TERM=xterm-256color unless given) in a
+ * cols x rows pseudo-terminal.  NULL on failure. */
+struct pty_term *pty_open(const char *const *args, const char *const *env, int cols, int rows);
+/* Type bytes (e.g. "n", "\r", "\x1b[C" for Right). Returns 0 or -1. */
+int pty_send(struct pty_term *t, const char *bytes);
+/* Read what the program wrote within timeout_ms; returns bytes read, 0 on a
+ * timeout, -1 once the program has closed the terminal. */
+int pty_pump(struct pty_term *t, int timeout_ms);
+/* Pump until the screen contains text (UTF-8); false on timeout or exit. */
+bool pty_wait_text(struct pty_term *t, const char *text, int timeout_ms);
+/* Pump until nothing arrives for quiet_ms (at most max_ms in all). */
+void pty_settle(struct pty_term *t, int quiet_ms, int max_ms);
+/* The screen as text, rows joined by '\n' (malloc'd, UTF-8). */
+char *pty_screen(const struct pty_term *t);
+/* One row, trailing blanks removed, into buf. */
+const char *pty_row(const struct pty_term *t, int row, char *buf, size_t size);
+bool pty_has(const struct pty_term *t, const char *text);
+/* The row where text first appears, or -1. */
+int pty_find_row(const struct pty_term *t, const char *text);
+/* Change the window size (the program gets SIGWINCH). */
+int pty_resize(struct pty_term *t, int cols, int rows);
+/* Any cell drawn with a colour other than the default (fg or bg). */
+bool pty_any_colour(const struct pty_term *t);
+/* Any cell holding a character outside ASCII. */
+bool pty_any_non_ascii(const struct pty_term *t);
+/* Terminal modes as the program left them. */
+bool pty_altscreen(const struct pty_term *t);
+bool pty_cursor_visible(const struct pty_term *t);
+/* True when the line discipline is back to canonical mode with echo. */
+bool pty_tty_sane(const struct pty_term *t);
+/* Wait for the program to end (killing it after timeout_ms) and free t.
+ * Returns the exit status, or 128 + the signal. */
+int pty_close(struct pty_term *t, int timeout_ms);
+/* Send a signal to the program. */
+int pty_kill(struct pty_term *t, int sig);
+/* Wait for the exit without freeing; returns the status or -1 if still running. */
+int pty_wait_exit(struct pty_term *t, int timeout_ms);
+
+#endif
