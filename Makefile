@@ -11,18 +11,22 @@ VERSION := 0.1.0
 
 BUILD ?= build
 ifeq ($(SAN),1)
-BUILD := build/asan
+override BUILD := build/asan
 SANFLAGS := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
 endif
 # FUZZ=1: the libraries built with clang for libFuzzer (make fuzz)
 ifeq ($(FUZZ),1)
-BUILD := build/fuzz
+override BUILD := build/fuzz
 CC := clang
 SANFLAGS := -fsanitize=address,undefined,fuzzer-no-link -fno-omit-frame-pointer \
             -fno-sanitize-recover=all
 endif
 
 PKGS      := ncursesw cairo pangocairo libpng gsl inih
+# the binary links only these; cairo, pango and libpng live in the renderer
+# module rollab-cairo.so, opened when something is drawn (app/render_loader.c)
+CORE_PKGS   := ncursesw gsl inih
+RENDER_PKGS := cairo pangocairo libpng
 TEST_PKGS := cmocka vterm
 
 OPT        ?= -O2 -g
@@ -35,6 +39,8 @@ ROLLAB_CFLAGS := -std=c11 $(WARN) $(OPT) $(SANFLAGS) -MMD -MP \
                  -Imodel -Ifigures -Ilessons -Iapp
 PKG_CFLAGS = $(shell $(PKG_CONFIG) --cflags $(PKGS) 2>/dev/null)
 PKG_LIBS   = $(shell $(PKG_CONFIG) --libs $(PKGS) 2>/dev/null)
+CORE_LIBS  = $(shell $(PKG_CONFIG) --libs $(CORE_PKGS) 2>/dev/null)
+RENDER_LIBS = $(shell $(PKG_CONFIG) --libs $(RENDER_PKGS) 2>/dev/null)
 TEST_CFLAGS = $(shell $(PKG_CONFIG) --cflags $(TEST_PKGS) 2>/dev/null)
 TEST_LIBS   = $(shell $(PKG_CONFIG) --libs $(TEST_PKGS) 2>/dev/null) -lutil
 
@@ -58,6 +64,9 @@ FIGURES_LIB := $(BUILD)/libfigures.a
 LESSONS_LIB := $(BUILD)/liblessons.a
 SUPPORT_LIB := $(BUILD)/libtestsupport.a
 ROLLAB      := $(BUILD)/rollab
+RENDER_SO   := $(BUILD)/rollab-cairo.so
+LIBDIR      ?= $(PREFIX)/lib
+RENDER_SRC  := figures/render_cairo.c figures/png_meta.c figures/outfile.c figures/scene.c
 TESTS       := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 BENCHES     := $(patsubst tests/%.c,$(BUILD)/tests/%,$(BENCH_SRC))
 
@@ -72,7 +81,7 @@ LIB_ORDER = $(LESSONS_LIB) $(FIGURES_LIB) $(MODEL_LIB)
 .DEFAULT_GOAL := all
 .SECONDARY:
 
-all: $(ROLLAB)
+all: $(ROLLAB) $(RENDER_SO)
 
 # V=1 shows the full command lines
 Q := $(if $(V),,@)
@@ -104,16 +113,28 @@ $(SUPPORT_LIB): $(call obj,$(SUPPORT_SRC))
 	@mkdir -p $(dir $@)
 	$(Q)rm -f $@ && $(AR) rcs $@ $^
 
+$(BUILD)/app/render_loader.o: ROLLAB_CFLAGS += -DROLLAB_LIBDIR='"$(LIBDIR)/rollab"'
+
 $(ROLLAB): $(call obj,$(APP_SRC)) $(LIB_ORDER)
 	@$(if $(V),,echo "  LD      $@")
-	$(Q)$(CC) $(ALL_LDFLAGS) -o $@ $(call obj,$(APP_SRC)) $(LIB_ORDER) $(PKG_LIBS) $(LIBS_M)
+	$(Q)$(CC) $(ALL_LDFLAGS) -o $@ $(call obj,$(APP_SRC)) $(LIB_ORDER) $(CORE_LIBS) -ldl $(LIBS_M)
+
+# the renderer module: position-independent copies of the page backend's objects
+$(BUILD)/pic/%.o: %.c
+	@mkdir -p $(dir $@)
+	@$(if $(V),,echo "  CC      $< (pic)")
+	$(Q)$(CC) $(ALL_CFLAGS) -fPIC -c $< -o $@
+
+$(RENDER_SO): $(patsubst %.c,$(BUILD)/pic/%.o,$(RENDER_SRC))
+	@$(if $(V),,echo "  LD      $@")
+	$(Q)$(CC) $(ALL_LDFLAGS) -shared -Wl,-Bsymbolic -o $@ $^ $(RENDER_LIBS) $(LIBS_M)
 
 # Every test program links the libraries (never app/) and the support code.
 $(BUILD)/tests/%: $(BUILD)/tests/%.o $(SUPPORT_LIB) $(LIB_ORDER)
 	@$(if $(V),,echo "  LD      $@")
 	$(Q)$(CC) $(ALL_LDFLAGS) -o $@ $< $(SUPPORT_LIB) $(LIB_ORDER) $(PKG_LIBS) $(TEST_LIBS) $(LIBS_M)
 
-tests: $(ROLLAB) $(TESTS)
+tests: $(ROLLAB) $(RENDER_SO) $(TESTS)
 
 # libFuzzer targets: tests/fuzz_NAME.c, seed corpus tests/corpus/NAME/.  Each runs
 # FUZZ_TIME seconds (default 60) on a copy of its corpus; a crash leaves its input
@@ -152,7 +173,7 @@ check-asan: deps
 	    ROLLAB_SAN=1 sh tests/run-tests.sh $(patsubst tests/%.c,build/asan/tests/%,$(TEST_SRC))
 
 bench: deps
-	@$(MAKE) --no-print-directory OPT="-O2 -g -DNDEBUG" $(ROLLAB) $(BENCHES)
+	@$(MAKE) --no-print-directory OPT="-O2 -g -DNDEBUG" $(ROLLAB) $(RENDER_SO) $(BENCHES)
 	@for b in $(BENCHES); do $$b || exit 1; done
 
 run: deps
@@ -192,12 +213,15 @@ deps:
 	fi
 
 install: all
-	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANDIR)/man1
+	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(LIBDIR)/rollab
 	install -m 755 $(ROLLAB) $(DESTDIR)$(BINDIR)/rollab
+	install -m 644 $(RENDER_SO) $(DESTDIR)$(LIBDIR)/rollab/rollab-cairo.so
 	install -m 644 app/rollab.1 $(DESTDIR)$(MANDIR)/man1/rollab.1
 
 uninstall:
-	rm -f $(DESTDIR)$(BINDIR)/rollab $(DESTDIR)$(MANDIR)/man1/rollab.1
+	rm -f $(DESTDIR)$(BINDIR)/rollab $(DESTDIR)$(MANDIR)/man1/rollab.1 \
+	    $(DESTDIR)$(LIBDIR)/rollab/rollab-cairo.so
+	-rmdir $(DESTDIR)$(LIBDIR)/rollab 2>/dev/null
 
 clean:
 	rm -rf build figures-out
