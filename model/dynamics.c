@@ -226,15 +226,23 @@ enum rb_status dyn_steady_state(const struct dyn_params *p, double u, double del
     if (!perm)
         return RB_ENOMEM;
     int sign;
+    double scale = 0;
+    for (int i = 0; i < 16; i++)
+        scale = fmax(scale, fabs(A[i]));
     gsl_error_handler_t *old = gsl_set_error_handler_off();
     int e = gsl_linalg_LU_decomp(&Am.matrix, perm, &sign);
-    double det = e ? 0 : gsl_linalg_LU_det(&Am.matrix, sign);
-    /* relative singularity: compare with the product of the diagonal scales */
-    if (!e && fabs(det) > 0)
+    /* Relative singularity: a pivot tiny against the largest entry of A means
+     * the car is at (or within rounding of) its critical speed, where no steady
+     * state exists; solving anyway would give a huge, meaningless one. */
+    double pivot = INFINITY;
+    for (int i = 0; i < 4 && !e; i++)
+        pivot = fmin(pivot, fabs(gsl_matrix_get(&Am.matrix, i, i)));
+    bool singular = e || !(pivot > 1e-12 * scale);
+    if (!singular)
         e = gsl_linalg_LU_solve(&Am.matrix, perm, &bv.vector, &xv.vector);
     gsl_set_error_handler(old);
     gsl_permutation_free(perm);
-    if (e || det == 0 || bad(x[0]) || bad(x[1]) || bad(x[2]))
+    if (singular || e || bad(x[0]) || bad(x[1]) || bad(x[2]))
         return RB_ENOSOLUTION;
     struct coef c;
     fold(p, &c);

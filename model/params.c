@@ -410,6 +410,24 @@ static void build(struct parse *p, struct vehicle *v)
     }
     if (p->err_line)
         return;
+    /* The inertia tensor (9.31) must be positive definite in the x-z plane, and
+     * the unsprung masses must leave a sprung mass (9.42).  The line reported is
+     * the offending key's, or its section's when the key was left to default. */
+    int jzx_line = p->slots[0][7].line ? p->slots[0][7].line : p->section_line[0];
+    if (!(v->Jx * v->Jz > v->Jzx * v->Jzx)) {
+        set_err(p, jzx_line ? jzx_line : 1, RB_EINVAL,
+                "impossible inertia: Jx Jz = %g kg^2 m^4 must exceed Jzx^2 = %g kg^2 m^4",
+                v->Jx * v->Jz, v->Jzx * v->Jzx);
+        return;
+    }
+    if (!(v->front.m_unsprung + v->rear.m_unsprung < v->m)) {
+        int s = v->rear.m_unsprung > v->front.m_unsprung ? 2 : 1;
+        int line = p->slots[s][NA - 1].line;
+        set_err(p, line ? line : (p->section_line[s] ? p->section_line[s] : 1), RB_EINVAL,
+                "the unsprung masses (%g + %g kg) leave no sprung mass of the %g kg car",
+                v->front.m_unsprung, v->rear.m_unsprung, v->m);
+        return;
+    }
     struct vip r;
     enum rb_status st = vip_compute(v, &r);
     int hline = p->slots[0][1].line;

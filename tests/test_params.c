@@ -141,6 +141,46 @@ static void test_errors(void **state)
     free(dir);
 }
 
+/* Physically impossible combinations that every single value passes: a product of
+ * inertia with Jzx^2 >= Jx Jz (the tensor of 9.31 would not be positive definite),
+ * and unsprung masses that leave no sprung mass (9.42).  Each names its line. */
+static void test_impossible_combinations(void **state)
+{
+    (void)state;
+    struct vehicle car;
+    vehicle_default(&car);
+    char *text = dump_alloc(&car), *dir = make_temp_dir(), path[512], err[512], want[600];
+    struct {
+        const char *from, *to, *why;
+    } cases[] = {
+        {"Jzx = 50\n", "Jzx = 1000\n", "impossible inertia"},   /* 1000^2 > 450 * 1750 */
+        {"m_unsprung = 80\n", "m_unsprung = 1200\n", "leave no sprung mass"},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        char *at = strstr(text, cases[i].from);
+        assert_non_null(at);
+        int line = 1;
+        for (const char *q = text; q < at; q++)
+            line += *q == '\n';
+        size_t head = (size_t)(at - text), tail_len = strlen(at + strlen(cases[i].from));
+        char *bad = malloc(head + strlen(cases[i].to) + tail_len + 1);
+        memcpy(bad, text, head);
+        strcpy(bad + head, cases[i].to);
+        strcat(bad, at + strlen(cases[i].from));
+        snprintf(path, sizeof path, "%s/bad%zu.ini", dir, i);
+        assert_int_equal(write_file(path, bad), 0);
+        struct vehicle v;
+        assert_int_equal(params_load(path, &v, err, sizeof err), RB_EINVAL);
+        snprintf(want, sizeof want, "%s:%d: ", path, line);
+        assert_non_null(strstr(err, want));
+        assert_non_null(strstr(err, cases[i].why));
+        free(bad);
+    }
+    free(text);
+    rm_rf(dir);
+    free(dir);
+}
+
 static void test_key_table(void **state)
 {
     (void)state;
@@ -162,6 +202,7 @@ int main(void)
         cmocka_unit_test(test_round_trip),
         cmocka_unit_test(test_hand_written),
         cmocka_unit_test(test_errors),
+        cmocka_unit_test(test_impossible_combinations),
         cmocka_unit_test(test_key_table),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
