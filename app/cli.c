@@ -8,9 +8,14 @@
 
 static void vsay(const char *fmt, va_list ap)
 {
-    fputs("rollab: ", stderr);
-    vfprintf(stderr, fmt, ap);
-    fputc('\n', stderr);
+    /* one line whatever was typed: control characters in an echoed value (a newline
+     * in "$(cat file)", a terminal escape) are shown as '?'; very long values are cut */
+    char msg[1024];
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    for (char *c = msg; *c; c++)
+        if (((unsigned char)*c < 0x20 && *c != '\t') || *c == 0x7f)
+            *c = '?';
+    fprintf(stderr, "rollab: %s\n", msg);
 }
 
 int cli_error(const char *fmt, ...)
@@ -101,7 +106,8 @@ int cli_int(const char *opt, const char *text, long lo, long hi, long *out)
     double v;
     if (cli_number(opt, text, &v))
         return -1;
-    if (v != (double)(long)v || v < (double)lo || v > (double)hi) {
+    /* the range first: (long)v is undefined for a double beyond long's range (1e30) */
+    if (v < (double)lo || v > (double)hi || v != (double)(long)v) {
         cli_error("%s: '%s' must be a whole number from %ld to %ld", opt, text, lo, hi);
         return -1;
     }

@@ -34,16 +34,21 @@ static const char check_help[] =
     "camber of the left and right wheels of the linkage rolled about M_i (what a\n"
     "protractor on the drawing shows), and a verdict on your answers with the reason.\n"
     "\n"
-    "Sign convention: phi > 0 is left side up (body leaning right); Delta gamma is the\n"
-    "rotation of both wheels about the forward axis, positive in the same sense as phi\n"
-    "(rollab's convention).  Top outward positive, the right wheel's camber is\n"
-    "+Delta gamma and the left wheel's -Delta gamma.  The book's printed solution\n"
-    "(-6.8, 3.6, 2.1 deg) has every sign flipped against this: those are the values for\n"
-    "phi = -6 deg, and the checker says so (verdict \"sign\").\n"
+    "Sign convention: phi > 0 is left side up (body leaning right).  The answer asked\n"
+    "for is Delta gamma of (9.52): the rotation of both wheels about the forward axis,\n"
+    "positive in the same sense as phi (rollab's convention).  It equals the camber of\n"
+    "the RIGHT wheel (the falling side when phi > 0), top outward positive; the left\n"
+    "wheel's camber, top outward positive, is -Delta gamma.  Give the left wheel's\n"
+    "camber and the verdict is \"sign\", saying so.  The book's printed solution\n"
+    "(-6.8, 3.6, 2.1 deg) is exactly that: the left (rising-side) wheel's camber, top\n"
+    "outward positive, -Delta gamma = ((q - b)/b) phi = -6.84, 3.60, 2.16 deg, or\n"
+    "equally (9.52) taken with phi = -6 deg; the checker gives it \"sign\" (right\n"
+    "magnitudes, opposite sign convention) and explains why.\n"
     "\n"
     "Options:\n"
     "  -r, --ratio R1,R2,R3   your three values of (q - b)/b (a pure number; '%' allowed)\n"
-    "  -c, --camber C1,C2,C3  your three camber changes Delta gamma, degrees ('6.8',\n"
+    "  -c, --camber C1,C2,C3  your three camber changes Delta gamma of (9.52) (the right\n"
+    "                         wheel's camber, top outward positive), degrees ('6.8',\n"
     "                         '-6.8', '\xe2\x88\x92" "6.8', '6.8\xc2\xb0', '6.8deg'; '0.12rad'\n"
     "                         for radians)\n"
     "  -p, --phi DEG          roll angle, degrees, -15 to 15 (default 6)\n"
@@ -55,12 +60,13 @@ static const char check_help[] =
     "      --json             JSON (SI: radians, metres) instead of text\n"
     "  -h, --help             this help\n"
     "\n"
-    "Tolerances: ratio \xc2\xb1" "0.05, camber \xc2\xb1" "0.3 deg, against (9.52) or either\n"
-    "exact wheel.\n"
+    "Tolerances: ratio \xc2\xb1" "0.05, camber \xc2\xb1" "0.3 deg, against (9.52), the exact\n"
+    "right wheel's camber or the exact left wheel's turn about the forward axis.\n"
     "Verdicts: correct; sign (right magnitude, opposite sign); units (radians given for\n"
     "degrees or the reverse, or a unit on the ratio); wrong; missing (not answered).\n"
-    "Exit status: 0 when every given answer is correct (or none was given), 1 when one\n"
-    "is not, 2 for bad usage or an answer that is no number (three values each).\n"
+    "Exit status: 0 when every given answer is correct, and also when no answer was\n"
+    "given (then only the solution is shown); 1 when a given answer is not correct;\n"
+    "2 for bad usage or an answer that is no number (three values each).\n"
     "\n"
     "JSON keys (checking):\n"
     "  \"exercise\" \"9.9.1\"; \"phi\" rad; \"book\" true for Fig. 9.10's cases;\n"
@@ -70,7 +76,9 @@ static const char check_help[] =
     "     rad (top outward positive), \"answer_ratio\", \"answer_camber\" rad (null when\n"
     "     not given), \"verdict\", \"reason\", \"ratio_verdict\", \"ratio_reason\",\n"
     "     \"camber_verdict\", \"camber_reason\"}];\n"
-    "  \"answered\" number of answers given; \"all_correct\" every given answer correct.\n"
+    "  \"answered\" number of answers given (0 to 6); \"all_correct\" true only when at\n"
+    "  least one answer was given and every given answer is correct (false when\n"
+    "  \"answered\" is 0, although the exit status is then 0).\n"
     "JSON keys (--new): \"exercise\", \"seed\", \"phi\", \"cases\": [{\"case\", \"layout\",\n"
     "  \"track\", \"tyre_radius\" m, \"hardpoints\": {name: [y, z] m, left wheel}}].\n";
 
@@ -363,7 +371,9 @@ static int run_check(const struct check_args *a, const struct exercise_set *set)
         if (a->have_camber && grade[i].camber_verdict != EXERCISE_CORRECT)
             not_correct++;
     }
-    bool all_correct = not_correct == 0;
+    /* nothing answered is not "all correct", though it is no failure either */
+    bool all_correct = answered > 0 && not_correct == 0;
+    int status = not_correct == 0 ? EXIT_DONE : EXIT_WRONG;
 
     if (a->json) {
         struct json j;
@@ -412,7 +422,7 @@ static int run_check(const struct check_args *a, const struct exercise_set *set)
         json_key(&j, "all_correct");
         json_bool(&j, all_correct);
         json_end(&j);
-        return all_correct ? EXIT_DONE : EXIT_WRONG;
+        return status;
     }
 
     double phi_d = cli_rad2deg(a->phi);
@@ -422,10 +432,12 @@ static int run_check(const struct check_args *a, const struct exercise_set *set)
         printf("Exercise 9.9.1, practice cases from seed %lu", (unsigned long)set->seed);
     printf(", roll \xcf\x86 = %+.1f\xc2\xb0 (%s)\n", phi_d,
            phi_d >= 0 ? "left side up, body leaning right" : "right side up, body leaning left");
-    printf("\xce\x94\xce\xb3 by (9.52) = \xe2\x88\x92((q \xe2\x88\x92 b)/b) \xcf\x86: the rotation "
-           "of both wheels about the forward axis, positive like \xcf\x86;\n"
-           "top outward positive, the right wheel's camber is +\xce\x94\xce\xb3 and the left "
-           "wheel's \xe2\x88\x92\xce\x94\xce\xb3.\n"
+    printf("The answer asked for is \xce\x94\xce\xb3 of (9.52) = \xe2\x88\x92((q \xe2\x88\x92 b)/b) "
+           "\xcf\x86: the rotation of both wheels\n"
+           "about the forward axis, positive like \xcf\x86.  It is the RIGHT wheel's camber, top "
+           "outward positive\n"
+           "(the falling side when \xcf\x86 > 0); the left wheel's camber is "
+           "\xe2\x88\x92\xce\x94\xce\xb3.\n"
            "Tolerances: ratio \xc2\xb1%.2f, camber \xc2\xb1%.1f\xc2\xb0.\n",
            EXERCISE_TOL_RATIO, EXERCISE_TOL_CAMBER_DEG);
     for (int i = 0; i < EXERCISE_CASES; i++) {
@@ -450,20 +462,29 @@ static int run_check(const struct check_args *a, const struct exercise_set *set)
         if (answered)
             printf("  verdict: %s\n", exercise_verdict_name(g->verdict));
     }
-    if (set->book)
+    if (set->book) {
+        /* the left wheel's camber to first order, ratio * 6 deg, is what the book prints */
+        double lc[EXERCISE_CASES];
+        for (int i = 0; i < EXERCISE_CASES; i++)
+            lc[i] = sol[i].ratio * EXERCISE_PHI_DEG;
         printf("\nNote: the book's solution prints \xe2\x88\x92" "6.8\xc2\xb0, 3.6\xc2\xb0 and "
-               "2.1\xc2\xb0: the magnitudes of (9.52) with every\n"
-               "sign flipped, which is what \xcf\x86 = \xe2\x88\x92" "6\xc2\xb0 gives.  The "
-               "relative signs are physical (case 1 tilts\n"
-               "with the body, cases 2 and 3 against it), so no camber convention reconciles "
-               "them\nwith \xcf\x86 = +6\xc2\xb0.\n");
+               "2.1\xc2\xb0.  Those are the cambers of the\n"
+               "LEFT wheel (the side that rises), top outward positive: "
+               "\xe2\x88\x92\xce\x94\xce\xb3 = ((q \xe2\x88\x92 b)/b) \xcf\x86 =\n"
+               "%+.2f\xc2\xb0, %+.2f\xc2\xb0, %+.2f\xc2\xb0 at \xcf\x86 = +6\xc2\xb0 (to the "
+               "book's rounding), or equally (9.52) taken\n"
+               "with \xcf\x86 = \xe2\x88\x92" "6\xc2\xb0.  One consistent convention, the "
+               "opposite of the one asked for, so\n"
+               "they get the verdict \"sign\": right magnitudes, opposite sign convention.\n",
+               lc[0], lc[1], lc[2]);
+    }
     if (answered == 0)
         printf("\nNo answers given: try --ratio R1,R2,R3 --camber C1,C2,C3.\n");
     else if (all_correct)
         printf("\nAll %d answers correct.\n", answered);
     else
         printf("\n%d of %d answers not correct.\n", not_correct, answered);
-    return all_correct ? EXIT_DONE : EXIT_WRONG;
+    return status;
 }
 
 int cmd_check(int argc, char **argv)

@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "curses_compat.h"
@@ -16,6 +17,7 @@
 #define M (1u << VIEW_MENU)
 #define L (1u << VIEW_LESSON)
 #define H (1u << VIEW_HELP)
+#define R (1u << VIEW_MEASURE)
 
 /* The one key table: the loop and the help screen both read it. */
 const struct tui_key tui_keys[] = {
@@ -32,9 +34,9 @@ const struct tui_key tui_keys[] = {
     {'=', "=", ACT_INC, L},
     {'\t', "Tab", ACT_FOCUS_NEXT, L},
     {KEY_BTAB, "Shift-Tab", ACT_FOCUS_PREV, L},
-    {'n', "n", ACT_NEXT, L},
+    {'n', "n", ACT_NEXT, L | R},
     {' ', "Space", ACT_NEXT, L},
-    {'p', "p", ACT_PREV, L},
+    {'p', "p", ACT_PREV, L | R},
     {'h', "h", ACT_HINT, L},
     {'\n', "Enter", ACT_ENTER, M | L},
     {'\r', "Enter", ACT_ENTER, M | L},
@@ -42,17 +44,46 @@ const struct tui_key tui_keys[] = {
     {KEY_RIGHT, "Right", ACT_ENTER, M},
     {'l', "l", ACT_ENTER, M},
     {'0', "0", ACT_RESET, L},
-    {'?', "?", ACT_HELP, M | L},
-    {'q', "q", ACT_BACK, M | L | H},
-    {27, "Esc", ACT_BACK, M | L | H},
-    {'Q', "Q", ACT_QUIT, M | L | H},
-    {12, "Ctrl-L", ACT_REDRAW, M | L | H},
+    {'m', "m", ACT_MEASURE, L | R},
+    {'r', "r", ACT_RUN_RESTART, L},
+    {'s', "s", ACT_RUN_PAUSE, L},
+    /* the ruler: arrows and vi keys move the cursor */
+    {KEY_LEFT, "Left", ACT_CUR_LEFT, R},
+    {'h', "h", ACT_CUR_LEFT, R},
+    {KEY_RIGHT, "Right", ACT_CUR_RIGHT, R},
+    {'l', "l", ACT_CUR_RIGHT, R},
+    {KEY_UP, "Up", ACT_CUR_UP, R},
+    {'k', "k", ACT_CUR_UP, R},
+    {KEY_DOWN, "Down", ACT_CUR_DOWN, R},
+    {'j', "j", ACT_CUR_DOWN, R},
+    {KEY_SLEFT, "Shift-Left", ACT_CUR_LEFT5, R},
+    {'H', "H", ACT_CUR_LEFT5, R},
+    {KEY_SRIGHT, "Shift-Right", ACT_CUR_RIGHT5, R},
+    {'L', "L", ACT_CUR_RIGHT5, R},
+    {'K', "K", ACT_CUR_UP5, R},
+    {'J', "J", ACT_CUR_DOWN5, R},
+    {' ', "Space", ACT_MARK, R},
+    {'\n', "Enter", ACT_MARK, R},
+    {'\r', "Enter", ACT_MARK, R},
+    {KEY_ENTER, "Enter", ACT_MARK, R},
+    {'u', "u", ACT_UNMARK, R},
+    {KEY_BACKSPACE, "Backspace", ACT_UNMARK, R},
+    {127, "Backspace", ACT_UNMARK, R},
+    {'x', "x", ACT_CLEAR_MARKS, R},
+    {'\t', "Tab", ACT_CASE_NEXT, R},
+    {KEY_BTAB, "Shift-Tab", ACT_CASE_PREV, R},
+    {'?', "?", ACT_HELP, M | L | R},
+    {'q', "q", ACT_BACK, M | L | H | R},
+    {27, "Esc", ACT_BACK, M | L | H | R},
+    {'Q', "Q", ACT_QUIT, M | L | H | R},
+    {12, "Ctrl-L", ACT_REDRAW, M | L | H | R},
 };
 const size_t tui_key_count = sizeof tui_keys / sizeof tui_keys[0];
 
 #undef M
 #undef L
 #undef H
+#undef R
 
 const char *tui_action_help(enum action a)
 {
@@ -74,6 +105,22 @@ const char *tui_action_help(enum action a)
     case ACT_BACK: return "back / quit";
     case ACT_QUIT: return "quit at once";
     case ACT_REDRAW: return "redraw the screen";
+    case ACT_MEASURE: return "ruler and protractor";
+    case ACT_RUN_RESTART: return "run the steer again";
+    case ACT_RUN_PAUSE: return "pause / resume run";
+    case ACT_CUR_LEFT: return "cursor left";
+    case ACT_CUR_RIGHT: return "cursor right";
+    case ACT_CUR_UP: return "cursor up";
+    case ACT_CUR_DOWN: return "cursor down";
+    case ACT_CUR_LEFT5: return "cursor 5 cells left";
+    case ACT_CUR_RIGHT5: return "cursor 5 cells right";
+    case ACT_CUR_UP5: return "cursor 5 cells up";
+    case ACT_CUR_DOWN5: return "cursor 5 cells down";
+    case ACT_MARK: return "mark a point";
+    case ACT_UNMARK: return "remove the last mark";
+    case ACT_CLEAR_MARKS: return "clear the marks";
+    case ACT_CASE_NEXT: return "next case";
+    case ACT_CASE_PREV: return "previous case";
     default: return "";
     }
 }
@@ -335,6 +382,35 @@ void tui_footer(const struct app *a, const char *keys)
     attrset(A_NORMAL);
 }
 
+void tui_footer_fit(const struct app *a, const char *const *items, size_t n)
+{
+    /* items are in display order; the last two (help, back) always show, the
+     * others while they fit, earlier ones first */
+    char keys[512] = "";
+    int width = 0;
+    bool use[32] = {false};
+    if (n > 32)
+        n = 32;
+    for (size_t i = n >= 2 ? n - 2 : 0; i < n; i++) {
+        use[i] = true;
+        width += tui_text_width(items[i]) + 3; /* " key label " and a gap */
+    }
+    for (size_t i = 0; i + 2 < n; i++) {
+        int w = tui_text_width(items[i]) + 3;
+        if (width + w <= a->cols - 1) {
+            use[i] = true;
+            width += w;
+        }
+    }
+    for (size_t i = 0; i < n; i++) {
+        if (!use[i])
+            continue;
+        size_t len = strlen(keys);
+        snprintf(keys + len, sizeof keys - len, "%s%s", len ? "  " : "", items[i]);
+    }
+    tui_footer(a, keys);
+}
+
 void tui_save_progress(struct app *a)
 {
     if (!a->progress.path[0])
@@ -349,7 +425,13 @@ void tui_save_progress(struct app *a)
 /* The words of an action in one view (the table's help, made specific). */
 static const char *help_words(enum action act, enum view v)
 {
-    if (v == VIEW_MENU) {
+    if (v == VIEW_MEASURE) {
+        switch (act) {
+        case ACT_MEASURE:
+        case ACT_BACK: return "put the ruler away";
+        default: break;
+        }
+    } else if (v == VIEW_MENU) {
         switch (act) {
         case ACT_UP: return "previous lesson";
         case ACT_DOWN: return "next lesson";
@@ -401,8 +483,13 @@ void tui_help_draw(const struct app *a)
     tui_put(0, 1, a->cols - 2, "rollab - keys", tui_ui_attr(a, UI_HEADER), 0);
     /* two columns: the lesson's keys on the left, the menu's and the step's on the right */
     int w = (a->cols - 3) / 2, yl = 2, yr = 2, xr = 2 + w + 1;
-    help_section(a, &yl, 1, w, "In a lesson", VIEW_LESSON);
-    help_section(a, &yr, xr, a->cols - xr - 1, "In the menu", VIEW_MENU);
+    if (a->measuring) { /* opened from the ruler: its keys first */
+        help_section(a, &yl, 1, w, "With the ruler (m)", VIEW_MEASURE);
+        help_section(a, &yr, xr, a->cols - xr - 1, "In a lesson", VIEW_LESSON);
+    } else {
+        help_section(a, &yl, 1, w, "In a lesson", VIEW_LESSON);
+        help_section(a, &yr, xr, a->cols - xr - 1, "In the menu", VIEW_MENU);
+    }
     if (a->help_from == VIEW_LESSON && a->set && a->lesson >= 0) {
         const struct lesson_step *st = &a->set->lessons[a->lesson].steps[a->step];
         bool any = false;
@@ -556,6 +643,25 @@ static void handle_key(struct app *a, int ch)
         a->dirty = true;
         return;
     }
+    if (a->view == VIEW_LESSON && a->measuring) {
+        enum action mact = tui_key_action(ch, VIEW_MEASURE);
+        switch (mact) {
+        case ACT_NONE: return;
+        case ACT_QUIT: a->quit = true; return;
+        case ACT_REDRAW:
+            clearok(curscr, TRUE);
+            a->dirty = true;
+            return;
+        case ACT_HELP:
+            a->help_from = a->view;
+            a->view = VIEW_HELP;
+            a->dirty = true;
+            return;
+        case ACT_NEXT:
+        case ACT_PREV: tui_lesson_handle(a, mact); return;
+        default: tui_measure_handle(a, mact); return;
+        }
+    }
     /* typed answers and the step's own letters come before the table */
     if (a->view == VIEW_LESSON && tui_lesson_key(a, ch))
         return;
@@ -635,9 +741,15 @@ int tui_run(struct lesson_set *set, int start_lesson)
             draw(&a);
             a.dirty = false;
         }
+        /* the timer ticks fast only while something moves */
+        timeout(tui_live_animating(&a) ? 40 : 250);
         int ch = getch();
-        if (ch == ERR)
+        if (ch == ERR) {
+            if (a.view == VIEW_LESSON && a.lesson >= 0 && a.rows >= TUI_MIN_ROWS &&
+                a.cols >= TUI_MIN_COLS)
+                tui_lesson_handle(&a, ACT_TICK);
             continue;
+        }
         handle_key(&a, ch);
     }
     tui_lesson_close(&a);

@@ -18,6 +18,8 @@
 
 #include "canvas.h"
 #include "lesson.h"
+#include "live.h"
+#include "measure.h"
 #include "progress.h"
 #include "readout.h"
 #include "scene.h"
@@ -44,10 +46,29 @@ enum action {
     ACT_BACK,       /* lesson -> menu, menu -> quit, help -> where it came from */
     ACT_QUIT,
     ACT_REDRAW,
+    ACT_MEASURE,     /* lesson: the ruler and protractor on / off */
+    ACT_RUN_RESTART, /* lesson: run the live step steer again from t = 0 */
+    ACT_RUN_PAUSE,   /* lesson: pause / resume the live run */
+    ACT_CUR_LEFT,    /* ruler: move the cursor one cell */
+    ACT_CUR_RIGHT,
+    ACT_CUR_UP,
+    ACT_CUR_DOWN,
+    ACT_CUR_LEFT5,   /* ruler: five cells */
+    ACT_CUR_RIGHT5,
+    ACT_CUR_UP5,
+    ACT_CUR_DOWN5,
+    ACT_MARK,        /* ruler: mark the cursor's point (a fourth mark starts afresh) */
+    ACT_UNMARK,      /* ruler: remove the last mark */
+    ACT_CLEAR_MARKS,
+    ACT_CASE_NEXT,   /* ruler: the next panel (case) of the drawing */
+    ACT_CASE_PREV,
+    ACT_TICK,        /* the timer (no key): a live run moves on */
     ACT_COUNT
 };
 
-enum view { VIEW_MENU = 0, VIEW_LESSON, VIEW_HELP };
+/* VIEW_MEASURE is the lesson view with the ruler on: a key-table column of its
+ * own, so the help lists the ruler's keys, but a->view stays VIEW_LESSON. */
+enum view { VIEW_MENU = 0, VIEW_LESSON, VIEW_HELP, VIEW_MEASURE };
 
 /* One row of the key table. */
 struct tui_key {
@@ -100,7 +121,7 @@ struct app {
     enum answer_state ans;
     int tries;
     bool hint_shown;
-    char feedback[256];     /* light markup after an answer */
+    char feedback[1280];    /* light markup after an answer (a verdict with its reason) */
     bool feedback_good;
     bool input_active;      /* typing an answer / choosing an option */
     char input[64];
@@ -115,8 +136,28 @@ struct app {
     struct canvas canvas;
     struct tline *tlines;
     size_t ntlines;
-    struct readout_text readouts[LESSON_MAX_READOUTS];
+    struct readout_text readouts[LESSON_MAX_READOUTS + LESSON_MAX_TERMS + 2];
     size_t nreadouts;
+
+    /* a live step steer (steps with a live line), app/tui_live.c */
+    struct live_result live;
+    bool live_ok;                /* live holds the run of live_setup */
+    struct live_setup live_setup;
+    double live_t;               /* run time shown, s */
+    bool live_playing;
+    double live_clock;           /* monotonic seconds at the last tick */
+    size_t live_shown;           /* strips the pane had room for */
+    char live_error[160];
+
+    /* the ruler and protractor (steps with a measure line), app/tui_measure.c */
+    bool measuring;              /* the cursor is on: keys of VIEW_MEASURE */
+    int cur_col, cur_row;        /* canvas cell */
+    struct vec2 marks[MEASURE_MAX_MARKS]; /* page mm */
+    int nmarks;
+    int panel;                   /* the case shown, 0.. */
+    struct measure_frames frames;
+    bool frames_ok;
+    struct measure_fit fit;
 };
 
 /* Run the player.  start_lesson: index into set to open at once, or -1 for the
@@ -143,6 +184,30 @@ void tui_lesson_open(struct app *a, int lesson);
 /* Recompute everything the lesson view draws (scene, canvas, text, readouts). */
 void tui_lesson_refresh(struct app *a);
 void tui_lesson_close(struct app *a);
+
+/* Live runs (app/tui_live.c). */
+/* True while the timer should tick fast (a live run is playing). */
+bool tui_live_animating(const struct app *a);
+/* Make sure a->live is the run of the step's current values (a changed value
+ * runs it again from t = 0) and append its readouts (values, terms). */
+void tui_live_readouts(struct app *a);
+/* Build the run's plot, revealed up to a->live_t, into a->scene and render it. */
+void tui_live_render(struct app *a);
+/* ACT_TICK, ACT_RUN_RESTART, ACT_RUN_PAUSE. */
+void tui_live_handle(struct app *a, enum action act);
+void tui_live_close(struct app *a);
+
+/* The ruler (app/tui_measure.c). */
+/* Frames, the panel's band, the fit and the marks' lines, after the scene is built. */
+void tui_measure_prepare(struct app *a);   /* before rendering: keep the panel */
+void tui_measure_finish(struct app *a);    /* after rendering: fit, marks, readout */
+/* Actions of VIEW_MEASURE and ACT_MEASURE. */
+void tui_measure_handle(struct app *a, enum action act);
+/* Cursor and marks over the scene pane (draw only). */
+void tui_measure_draw(const struct app *a);
+void tui_measure_reset(struct app *a, int panel);
+/* Footer: keys as "key label" items; fits those that have room, in priority order. */
+void tui_footer_fit(const struct app *a, const char *const *items, size_t n);
 void tui_help_draw(const struct app *a);
 
 /* Shared drawing helpers (tui.c). */

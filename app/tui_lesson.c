@@ -9,6 +9,8 @@
 #include <string.h>
 
 #include "curses_compat.h"
+#include "exercise.h"
+#include "numparse.h"
 #include "vehicle.h"
 
 static const struct lesson *cur_lesson(const struct app *a)
@@ -141,7 +143,7 @@ static void build_text(struct app *a)
         }
         if (a->ans == ANS_OPEN && !a->input_active)
             tui_wrap(a,
-                     q->kind == LESSON_Q_NUMBER ? "Press Enter to type your answer."
+                     q->kind != LESSON_Q_CHOICE ? "Press Enter to type your answer."
                                                 : "Press Enter to choose an option.",
                      w, TL_HINT, 0);
         if (a->ans != ANS_OPEN) {
@@ -165,6 +167,14 @@ void tui_lesson_refresh(struct app *a)
     a->nreadouts = st->nreadouts;
     for (size_t i = 0; i < st->nreadouts; i++)
         readout_format(&st->readouts[i], st->scene, a->values, a->unicode, &a->readouts[i]);
+    if (st->has_live)
+        tui_live_readouts(a);
+    if (st->measure) { /* filled by tui_measure_finish once the canvas is fitted */
+        struct readout_text *ro = &a->readouts[a->nreadouts++];
+        memset(ro, 0, sizeof *ro);
+        ro->nlines = 5;
+        ro->width = 60;
+    }
     enum view v = a->view;
     a->view = VIEW_LESSON; /* the layout of the lesson, also under the help screen */
     a->layout = tui_layout_for(a);
@@ -175,12 +185,25 @@ void tui_lesson_refresh(struct app *a)
     scene_init(&a->scene, 100, 100);
     a->scene_built = true;
     a->scene_error[0] = '\0';
+    if (st->has_live) {
+        tui_live_render(a); /* the run's plot instead of the scene's own drawing */
+        build_text(a);
+        int max_live = (int)a->ntlines - a->layout.text.h;
+        if (a->scroll > max_live)
+            a->scroll = max_live;
+        if (a->scroll < 0)
+            a->scroll = 0;
+        a->dirty = true;
+        return;
+    }
     struct vehicle veh;
     vehicle_default(&veh);
     enum rb_status s = st->scene->build(&veh, a->values, &a->scene);
     if (s != RB_OK)
         snprintf(a->scene_error, sizeof a->scene_error, "The scene cannot be drawn here: %s.",
                  rb_strerror(s));
+    else if (st->measure)
+        tui_measure_prepare(a);
     int ch = a->layout.scene.h - 1, cw = a->layout.scene.w;
     if (ch < 1 || cw < 1 || a->layout.too_small) {
         canvas_resize(&a->canvas, 0, 0);
@@ -192,6 +215,8 @@ void tui_lesson_refresh(struct app *a)
         else if (s == RB_OK)
             canvas_render(&a->canvas, &a->scene);
     }
+    if (st->measure)
+        tui_measure_finish(a);
     build_text(a);
     int max_scroll = (int)a->ntlines - a->layout.text.h;
     if (a->scroll > max_scroll)
@@ -215,6 +240,9 @@ static void enter_step(struct app *a, int s)
         return;
     a->step = s;
     memcpy(a->values, l->steps[s].values, sizeof a->values);
+    tui_live_close(a); /* a live step runs from the start */
+    tui_measure_reset(a, l->steps[s].question.kind == LESSON_Q_EXERCISE
+                             ? l->steps[s].question.ex_case : 0);
     a->focus = 0;
     a->scroll = 0;
     a->tries = 0;
@@ -252,6 +280,8 @@ void tui_lesson_open(struct app *a, int lesson)
 
 void tui_lesson_close(struct app *a)
 {
+    tui_live_close(a);
+    tui_measure_reset(a, 0);
     if (a->scene_built)
         scene_free(&a->scene);
     a->scene_built = false;
@@ -279,11 +309,80 @@ static void answer_text(const struct lesson_question *q, bool unicode, char *buf
     value_text(q->answer, q->unit, unicode, buf, n);
 }
 
+/* Text from the model (UTF-8) made safe to show as light markup. */
+static void escape_markup(const char *src, char *dst, size_t n)
+{
+    size_t k = 0;
+    for (; *src && k + 2 < n; src++) {
+        if (strchr("*_^\\{}", *src))
+            dst[k++] = '\\';
+        dst[k++] = *src;
+    }
+    dst[k] = '\0';
+}
+
+/* An exercise question: exercise_grade on the scene's current cases. */
+static void submit_exercise(struct app *a)
+{
+    const struct lesson_step *st = cur_step(a);
+    const struct lesson_question *q = &st->question;
+    struct exercise_set set;
+    struct exercise_solution sol;
+    double phi;
+    enum rb_status rs = measure_exercise_of(st->scene, a->values, &set, &phi);
+    if (!rs)
+        rs = exercise_solve(&set.axle[q->ex_case], phi, &sol);
+    if (rs) {
+        snprintf(a->feedback, sizeof a->feedback, "This case cannot be solved here: %s.",
+                 rb_strerror(rs));
+        a->feedback_good = false;
+        a->input_active = false;
+        return;
+    }
+    struct exercise_answer ans = {.given = true};
+    if (numparse_answer(a->input, &ans.value, &ans.unit) != RB_OK) {
+        snprintf(a->feedback, sizeof a->feedback,
+                 "'%s' is not a number I can read: type digits, e.g. 0.5 or -12.", a->input);
+        a->feedback_good = false;
+        return;
+    }
+    struct exercise_grade g;
+    exercise_grade(&set, q->ex_case, phi, &sol, q->ex_camber ? NULL : &ans,
+                   q->ex_camber ? &ans : NULL, &g);
+    enum exercise_verdict v = q->ex_camber ? g.camber_verdict : g.ratio_verdict;
+    char why[2 * EXERCISE_REASON_SIZE], right[64];
+    escape_markup(q->ex_camber ? g.camber_reason : g.ratio_reason, why, sizeof why);
+    if (q->ex_camber)
+        snprintf(right, sizeof right, "%+.2f\\deg", sol.camber * 180 / M_PI);
+    else
+        snprintf(right, sizeof right, "%+.2f", sol.ratio);
+    a->input_active = false;
+    if (v == EXERCISE_CORRECT) {
+        a->ans = ANS_RIGHT;
+        snprintf(a->feedback, sizeof a->feedback, "*Verdict: %s.* %s.", exercise_verdict_name(v),
+                 why);
+        a->feedback_good = true;
+        record_answer(a, true);
+    } else if (++a->tries >= 3) {
+        a->ans = ANS_REVEALED;
+        snprintf(a->feedback, sizeof a->feedback, "*Verdict: %s.* %s. The answer is %s.",
+                 exercise_verdict_name(v), why, right);
+        a->feedback_good = false;
+        record_answer(a, false);
+    } else {
+        snprintf(a->feedback, sizeof a->feedback, "*Verdict: %s.* %s. Enter tries again.",
+                 exercise_verdict_name(v), why);
+        a->feedback_good = false;
+    }
+}
+
 static void submit(struct app *a)
 {
     const struct lesson_question *q = &cur_step(a)->question;
     char ans[64];
-    if (q->kind == LESSON_Q_NUMBER) {
+    if (q->kind == LESSON_Q_EXERCISE) {
+        submit_exercise(a);
+    } else if (q->kind == LESSON_Q_NUMBER) {
         double v;
         enum lesson_verdict vd = lesson_check_number(q, a->input, &v);
         answer_text(q, a->unicode, ans, sizeof ans);
@@ -364,6 +463,14 @@ static void change(struct app *a, int which, int dir)
     }
     a->status[0] = '\0';
     a->values[ad->param] = v;
+    if (st->question.kind == LESSON_Q_EXERCISE) { /* new cases: a new question */
+        a->ans = ANS_OPEN;
+        a->tries = 0;
+        a->feedback[0] = '\0';
+        a->hint_shown = false;
+        a->input_active = false;
+        tui_measure_reset(a, st->question.ex_case);
+    }
     tui_lesson_refresh(a);
 }
 
@@ -381,7 +488,7 @@ bool tui_lesson_key(struct app *a, int key)
             return true;
         }
         if (key == '\n' || key == '\r' || key == KEY_ENTER) {
-            if (q->kind == LESSON_Q_NUMBER && a->input_len == 0)
+            if (q->kind != LESSON_Q_CHOICE && a->input_len == 0)
                 return true;
             submit(a);
             return true;
@@ -508,6 +615,10 @@ void tui_lesson_handle(struct app *a, enum action act)
         a->menu_sel = a->lesson;
         tui_lesson_close(a);
         break;
+    case ACT_MEASURE: tui_measure_handle(a, act); return;
+    case ACT_TICK:
+    case ACT_RUN_RESTART:
+    case ACT_RUN_PAUSE: tui_live_handle(a, act); return;
     default: return;
     }
     a->dirty = true;
@@ -571,6 +682,20 @@ static void draw_canvas(const struct app *a)
     char title[256];
     snprintf(title, sizeof title, "%s%s%s", st->scene->book_figure ? st->scene->book_figure : "",
              st->scene->book_figure ? ": " : "", st->scene->title);
+    if (st->has_live && a->live_ok) {
+        int n = snprintf(title, sizeof title, "Step steer %.1f%s, %.0f km/h",
+                         a->live_setup.steer_deg, a->unicode ? "°" : " deg",
+                         a->live_setup.speed_kmh);
+        if (a->live_shown < st->live.nplots && n > 0 && (size_t)n < sizeof title)
+            snprintf(title + n, sizeof title - (size_t)n, ": %zu of %zu plots (taller "
+                     "terminal: all)", a->live_shown, st->live.nplots);
+    } else if (st->measure && a->frames_ok) {
+        const struct measure_frame *f = &a->frames.f[a->panel];
+        snprintf(title, sizeof title, "%s case %d of %zu, scale 1:%g%s",
+                 st->scene->book_figure ? st->scene->book_figure : "Exercise 9.9.1",
+                 a->panel + 1, a->frames.n, 1000 / f->mm_per_m,
+                 a->measuring ? "" : ", m: ruler");
+    }
     tui_put(r->y, r->x, r->w, title, tui_ui_attr(a, UI_DIM), 0);
     if (a->scene_error[0]) {
         tui_put(r->y + 2, r->x, r->w, a->scene_error, tui_ui_attr(a, UI_BAD), 0);
@@ -628,6 +753,9 @@ static void draw_controls(const struct app *a)
         snprintf(line, sizeof line, "%s %s%*s = %*s%s   (%s to %s)%s",
                  focus ? (a->unicode ? "▸" : ">") : " ", name, npad > 0 ? npad : 0, "",
                  vpad > 0 ? vpad : 0, "", val, lo, hi, keys);
+        if (tui_text_width(line) > r->w) /* a narrow pane: the keys matter more than the range */
+            snprintf(line, sizeof line, "%s %s = %s%s", focus ? (a->unicode ? "▸" : ">") : " ",
+                     name, val, keys);
         tui_put(r->y + (int)i, r->x, r->w, line, focus ? tui_ui_attr(a, UI_FOCUS) : (int)A_NORMAL, 0);
     }
 }
@@ -690,15 +818,44 @@ void tui_lesson_draw(const struct app *a)
     draw_header(a);
     draw_text(a);
     draw_canvas(a);
+    tui_measure_draw(a);
     draw_controls(a);
     draw_readouts(a);
     draw_status(a);
     const struct lesson_step *st = cur_step(a);
     bool q = st->question.kind != LESSON_Q_NONE;
-    char keys[256];
-    snprintf(keys, sizeof keys, "n next  p back  %s%s%s%s?%shelp  q menu",
-             st->nadjust ? (a->unicode ? "←→ change  " : "-/+ change  ") : "",
-             st->nadjust > 1 ? "Tab which  " : "", q ? "Enter answer  " : "",
-             q && st->question.hint ? "h hint  " : "", " ");
-    tui_footer(a, keys);
+    const char *items[16];
+    size_t n = 0;
+    if (a->measuring) {
+        items[n++] = a->unicode ? "←↓↑→/hjkl move" : "arrows/hjkl move";
+        items[n++] = "Space mark";
+        items[n++] = "m/Esc done";
+        items[n++] = "Tab case";
+        items[n++] = "HJKL fast";
+        items[n++] = "u undo";
+        items[n++] = "x clear";
+        items[n++] = "? help";
+        items[n++] = "Q quit";
+    } else {
+        /* in order of importance: the ones that do not fit are in the help */
+        items[n++] = "n next";
+        items[n++] = "p back";
+        if (q)
+            items[n++] = "Enter answer";
+        if (st->measure)
+            items[n++] = "m ruler";
+        if (st->nadjust)
+            items[n++] = a->unicode ? "←→ change" : "-/+ change";
+        if (st->has_live)
+            items[n++] = "r rerun";
+        if (q && st->question.hint)
+            items[n++] = "h hint";
+        if (st->nadjust > 1)
+            items[n++] = "Tab which";
+        if (st->has_live)
+            items[n++] = "s pause";
+        items[n++] = "? help";
+        items[n++] = "q menu";
+    }
+    tui_footer_fit(a, items, n);
 }

@@ -10,12 +10,21 @@
 
 #define DEG (M_PI / 180)
 
-#define PAGE_W 180.0     /* mm */
-#define MARGIN 8.0       /* mm, left and right of each panel's drawing */
-#define TITLE_H 9.0      /* mm, the panel's title line */
-#define GAP 5.0          /* mm between panels */
-#define MAX_PANEL_H 95.0 /* mm of drawing per panel at most */
-#define TYRE_W 0.20      /* m, section width of the drawn tyre */
+#define PAGE_W 180.0        /* mm, the widest page */
+#define MARGIN 8.0          /* mm, left and right of the widest panel */
+#define TOP_MARGIN 5.0      /* mm, above the first panel and below the last */
+#define TITLE_H 9.0         /* mm, the panel's title line */
+#define GAP 6.0             /* mm between panels */
+#define MAX_DRAWING_H 235.0 /* mm of the three panels together at most */
+#define TYRE_W 0.20         /* m, section width of the drawn tyre */
+/* A far C (broken view): the construction lines run BREAK_LEAD past the axle, stop,
+ * and resume BREAK_W further on for the last FAR_RUN before C; FAR_ROOM beyond C
+ * holds its label. */
+#define BREAK_LEAD 4.0
+#define BREAK_W 7.0
+#define FAR_RUN 26.0
+#define FAR_ROOM 8.0
+#define LATERAL_DIM 7.5 /* mm below the road: the dimension of P to a far C */
 
 /* Body frame (y, z) in metres to page millimetres: one panel's transform. */
 struct xf {
@@ -184,64 +193,133 @@ static void draw_pose(struct scene *sc, const struct xf *f, const struct axle_pa
     }
 }
 
-/* The construction of C and Q for the left wheel at reference, and the heights. */
-static void draw_construction(struct scene *sc, const struct xf *f, const struct axle_params *a,
-                              const struct axle_pose *ref, const struct exercise_solution *s,
-                              bool with_values)
+/* One panel's plan: the poses, the solution, and where everything goes on the page. */
+struct panel {
+    struct axle_pose ref, rolled;
+    struct exercise_solution sol;
+    struct bbox near;  /* m: the axle, Q, P and the lines drawn beside them (C excluded) */
+    struct bbox all;   /* m: near with C and the foot of b */
+    struct exercise_scene_panel g; /* the page mapping (exercise_scene.h) */
+    double yb, yf;     /* m: the near part ends at yb, the far part starts at yf (break) */
+    double zlo, zhi;   /* m: the panel's drawing, labels included */
+    double width;      /* mm of drawing */
+};
+
+/* Page position of a road point (y, z) in metres, on the far side of the break when it
+ * lies beyond it. */
+static struct vec2 at(const struct panel *pn, struct point2 p)
 {
-    const struct axle_wheel_pose *w = &ref->wheel[0];
+    double x = pn->g.origin.x + pn->g.mm_per_m * p.y;
+    if (pn->g.break_side && (p.y - pn->yb) * pn->g.break_side > 0)
+        x -= pn->g.break_side * pn->g.far_shift;
+    return (struct vec2){x, pn->g.origin.y + pn->g.mm_per_m * p.z};
+}
+
+static struct vec2 at_yz(const struct panel *pn, double y, double z)
+{
+    return at(pn, p2(y, z));
+}
+
+/* Height at lateral position y of the line from a to c. */
+static double line_z(struct point2 a, struct point2 c, double y)
+{
+    return a.z + (c.z - a.z) * (y - a.y) / (c.y - a.y);
+}
+
+/* A construction line through the near points p[0..n-1] and C.  Without a break it
+ * spans them all; with one, it runs from the near point farthest from C to the break
+ * and resumes just before C (each piece at its true slope and height). */
+static void con_line(struct scene *sc, const struct panel *pn, const struct point2 *p, int n,
+                     double ztop[2])
+{
+    struct point2 C = pn->sol.C, all[4];
+    if (!pn->g.break_side) {
+        for (int i = 0; i < n; i++)
+            all[i] = p[i];
+        all[n] = C;
+        const struct xf f = {pn->g.mm_per_m, pn->g.origin.x, pn->g.origin.y};
+        span_line(sc, &f, all, n + 1, SCENE_THIN, ROLE_DEFAULT);
+        return;
+    }
+    int far = 0;
+    for (int i = 1; i < n; i++)
+        if (fabs(p[i].y - C.y) > fabs(p[far].y - C.y))
+            far = i;
+    struct point2 a = p[far];
+    double zb = line_z(a, C, pn->yb), zf = line_z(a, C, pn->yf);
+    scene_line(sc, SCENE_THIN, ROLE_DEFAULT, at(pn, a), at_yz(pn, pn->yb, zb));
+    scene_line(sc, SCENE_THIN, ROLE_DEFAULT, at_yz(pn, pn->yf, zf), at(pn, C));
+    ztop[0] = fmax(ztop[0], zb);
+    ztop[1] = fmax(ztop[1], zf);
+}
+
+/* A long-break line (thin, its zigzag at ym) across the panel at page x, from y0 to
+ * y1 mm. */
+static void break_line(struct scene *sc, double x, double y0, double ym, double y1)
+{
+    struct vec2 z[6] = {{x, y0},       {x, ym - 1.6},       {x + 1.1, ym - 0.6},
+                        {x - 1.1, ym + 0.6}, {x, ym + 1.6}, {x, y1}};
+    scene_polyline(sc, SCENE_THIN, ROLE_DEFAULT, z, 6);
+}
+
+/* The construction of C and Q for the left wheel at reference, and the heights. */
+static void draw_construction(struct scene *sc, const struct panel *pn,
+                              const struct axle_params *a, bool with_values)
+{
+    const struct axle_wheel_pose *w = &pn->ref.wheel[0];
+    const struct exercise_solution *s = &pn->sol;
     struct point2 C = s->C, Q = p2(0, s->q), P = p2(a->t / 2, 0);
     char buf[96];
+    double ztop[2] = {0, 0}; /* m: the highest line cut by each break line */
 
     if (!s->C_at_infinity) {
         if (a->layout != SUSP_SWING_ARM) {
-            struct point2 lower[3] = {w->lower_inner, w->lower_outer, C};
-            span_line(sc, f, lower, 3, SCENE_THIN, ROLE_DEFAULT);
+            struct point2 lower[2] = {w->lower_inner, w->lower_outer};
+            con_line(sc, pn, lower, 2, ztop);
         }
         if (a->layout == SUSP_DOUBLE_WISHBONE) {
-            struct point2 upper[3] = {w->upper_inner, w->upper_outer, C};
-            span_line(sc, f, upper, 3, SCENE_THIN, ROLE_DEFAULT);
+            struct point2 upper[2] = {w->upper_inner, w->upper_outer};
+            con_line(sc, pn, upper, 2, ztop);
         } else if (a->layout == SUSP_MACPHERSON) {
-            struct point2 perp[2] = {w->strut_top, C};
-            span_line(sc, f, perp, 2, SCENE_THIN, ROLE_DEFAULT);
+            con_line(sc, pn, &w->strut_top, 1, ztop);
         }
-        struct point2 pcq[3] = {P, C, Q};
-        span_line(sc, f, pcq, 3, SCENE_THIN, ROLE_DEFAULT);
-        scene_point(sc, ROLE_POINT, pg(f, C), "<i>C</i>", SCENE_ANCHOR_NE);
+        struct point2 pq[2] = {P, Q};
+        con_line(sc, pn, pq, 2, ztop);
+        scene_point(sc, ROLE_POINT, at(pn, C), "<i>C</i>", SCENE_ANCHOR_NE);
         if (with_values)
             snprintf(buf, sizeof buf, "<i>b</i> = %.3f m", s->b);
         else
             snprintf(buf, sizeof buf, "<i>b</i>");
-        scene_dimension(sc, pg(f, p2(C.y, 0)), pg(f, C), 0, buf);
+        scene_dimension(sc, at_yz(pn, C.y, 0), at(pn, C), 0, buf);
+        if (pn->g.break_side) {
+            /* the true lateral distance P-C, across the break; the heights are at scale */
+            int side = pn->g.break_side;
+            double s_mm = pn->g.mm_per_m, y0 = pn->g.origin.y - 4.5;
+            double ym = pn->g.origin.y + 7;
+            break_line(sc, pn->g.break_x0, y0, ym, fmax(ym + 4, pn->g.origin.y + s_mm * ztop[0] + 4));
+            break_line(sc, pn->g.break_x1, y0, ym, fmax(ym + 4, pn->g.origin.y + s_mm * ztop[1] + 4));
+            snprintf(buf, sizeof buf, "%.2f m", fabs(C.y - P.y));
+            scene_dimension(sc, at(pn, P), at_yz(pn, C.y, 0), -side * LATERAL_DIM, buf);
+        }
     }
-    scene_point(sc, ROLE_POINT, pg(f, P), "<i>P</i>", SCENE_ANCHOR_SE);
-    scene_point(sc, ROLE_POINT, pg(f, Q), "<i>Q</i>", SCENE_ANCHOR_E);
+    scene_point(sc, ROLE_POINT, at(pn, P), "<i>P</i>", SCENE_ANCHOR_SE);
+    scene_point(sc, ROLE_POINT, at(pn, Q), "<i>Q</i>", SCENE_ANCHOR_E);
     if (with_values)
         snprintf(buf, sizeof buf, "<i>q</i> = %.3f m", s->q);
     else
         snprintf(buf, sizeof buf, "<i>q</i>");
+    /* q's dimension on the side of the centre line away from C, clear of b's */
+    double away = (!s->C_at_infinity && C.y < 0) ? -1 : 1;
     if (fabs(s->q) > 1e-4)
-        scene_dimension(sc, pg(f, p2(0, 0)), pg(f, Q), s->q > 0 ? 7 : -7, buf);
+        scene_dimension(sc, at_yz(pn, 0, 0), at(pn, Q), (s->q > 0 ? 7 : -7) * away, buf);
 }
 
-/* Scales a drawing office would use, as 1:n. */
-static double nice_scale(double max_mm_per_m)
-{
-    static const double n[] = {5, 8, 10, 12.5, 15, 20, 25, 30, 40, 50, 60, 75, 100, 150, 200};
-    for (size_t i = 0; i < sizeof n / sizeof n[0]; i++)
-        if (1000 / n[i] <= max_mm_per_m)
-            return 1000 / n[i];
-    return max_mm_per_m;
-}
+/* Scales a drawing office would use, 1:n, largest first. */
+static const double scale_n[] = {5, 8, 10, 12.5, 15, 20, 25, 30, 40, 50, 60, 75, 100, 150, 200};
+#define N_SCALES (sizeof scale_n / sizeof scale_n[0])
 
-struct panel {
-    struct axle_pose ref, rolled;
-    struct exercise_solution sol;
-    struct bbox box;
-    double s, height; /* mm per m; panel height, mm (title included) */
-};
-
-static enum rb_status plan_panel(const struct axle_params *a, double phi, struct panel *pn)
+/* Solve one case and find the extents of what it draws (metres, road frame). */
+static enum rb_status solve_panel(const struct axle_params *a, double phi, struct panel *pn)
 {
     struct axle_pose_in in0 = {.phi = 0, .about = AXLE_ABOUT_M};
     struct axle_pose_in in1 = {.phi = phi, .about = AXLE_ABOUT_M};
@@ -253,26 +331,129 @@ static enum rb_status plan_panel(const struct axle_params *a, double phi, struct
     const struct axle_pose *poses[2] = {&pn->ref, &pn->rolled};
     for (int i = 0; i < 2; i++) {
         for (int k = 0; k < 2; k++) {
+            const struct axle_wheel_pose *w = &poses[i]->wheel[k];
             struct point2 pts[8];
-            int n = wheel_points(a->layout, &poses[i]->wheel[k], pts);
+            int n = wheel_points(a->layout, w, pts);
             for (int j = 0; j < n; j++)
                 grow(&b, pts[j]);
+            /* the wheel plane and the road normal drawn beyond the tyre */
+            double uy = w->tyre_top.y - w->contact.y, uz = w->tyre_top.z - w->contact.z;
+            grow(&b, p2(w->tyre_top.y + 0.25 * uy, w->tyre_top.z + 0.25 * uz));
+            grow(&b, p2(w->contact.y, w->contact.z + 1.25 * hypot(uy, uz)));
         }
         for (int j = 0; j < AXLE_BODY_OUTLINE_N; j++)
             grow(&b, poses[i]->body_outline[j]);
     }
-    if (!pn->sol.C_at_infinity)
-        grow(&b, pn->sol.C);
     grow(&b, p2(0, pn->sol.q));
     b.ymin -= TYRE_W;
     b.ymax += TYRE_W;
-    b.zmin -= 0.06;
-    b.zmax += 0.12;
-    pn->box = b;
-    double sx = (PAGE_W - 2 * MARGIN) / (b.ymax - b.ymin);
-    double sz = MAX_PANEL_H / (b.zmax - b.zmin);
-    pn->s = nice_scale(fmin(sx, sz));
-    pn->height = TITLE_H + pn->s * (b.zmax - b.zmin) + 4;
+    pn->near = b;
+    if (!pn->sol.C_at_infinity) {
+        grow(&b, pn->sol.C);
+        grow(&b, p2(pn->sol.C.y, 0));
+    }
+    pn->all = b;
+    return RB_OK;
+}
+
+/* Lay one panel out at scale s (mm per m), its drawing's left edge at page x = 0: no
+ * break when it fits the width, else a break between the axle and a far C.  False
+ * when it does not fit even so. */
+static bool fit_panel(struct panel *pn, double s)
+{
+    const double avail = PAGE_W - 2 * MARGIN;
+    struct exercise_scene_panel *g = &pn->g;
+    const struct point2 C = pn->sol.C;
+    *g = (struct exercise_scene_panel){.mm_per_m = s};
+    pn->zlo = pn->all.zmin - 6 / s; /* the road's hatching and P's label */
+    pn->zhi = pn->all.zmax + 3 / s;
+    /* room for C's label when C is the outermost thing drawn */
+    double lo = pn->all.ymin, hi = pn->all.ymax;
+    if (!pn->sol.C_at_infinity) {
+        if (C.y >= hi - 1e-9)
+            hi += FAR_ROOM / s;
+        if (C.y <= lo + 1e-9)
+            lo -= FAR_ROOM / s;
+    }
+    pn->width = s * (hi - lo);
+    g->origin.x = -s * lo;
+    if (pn->width <= avail)
+        return true;
+    if (pn->sol.C_at_infinity)
+        return false;
+    int side = C.y > pn->near.ymax ? 1 : C.y < pn->near.ymin ? -1 : 0;
+    if (!side)
+        return false;
+    pn->yb = side > 0 ? pn->near.ymax + BREAK_LEAD / s : pn->near.ymin - BREAK_LEAD / s;
+    pn->yf = C.y - side * FAR_RUN / s;
+    if ((pn->yf - pn->yb) * side * s < 2 * BREAK_W)
+        return false; /* C is too near for a break to help */
+    g->break_side = side;
+    g->far_shift = side * s * (pn->yf - pn->yb) - BREAK_W;
+    pn->width = s * (pn->near.ymax - pn->near.ymin) + BREAK_LEAD + BREAK_W + FAR_RUN + FAR_ROOM;
+    if (pn->width > avail)
+        return false;
+    /* the dimension of the lateral distance, below the road */
+    pn->zlo = fmin(pn->zlo, -(LATERAL_DIM + 6) / s);
+    if (side > 0)
+        g->origin.x = -s * pn->near.ymin;
+    else /* the far part is leftmost: its left edge, C's label room, at 0 */
+        g->origin.x = -s * C.y + FAR_ROOM - g->far_shift;
+    g->break_x0 = g->origin.x + s * pn->yb;
+    g->break_x1 = g->break_x0 + side * BREAK_W;
+    return true;
+}
+
+static double panel_height(const struct panel *pn)
+{
+    return TITLE_H + pn->g.mm_per_m * (pn->zhi - pn->zlo);
+}
+
+/* Solve the three cases and lay them out: the largest office scale at which every
+ * panel fits the width (with a break if it must) and the three together fit
+ * MAX_DRAWING_H; the page then fits the widest panel, every panel centred. */
+struct page_size {
+    double width_mm, height_mm;
+};
+
+static enum rb_status plan(const struct exercise_set *set, double phi, struct panel *pn,
+                           struct page_size *geo)
+{
+    enum rb_status st;
+    for (int i = 0; i < EXERCISE_CASES; i++)
+        if ((st = solve_panel(&set->axle[i], phi, &pn[i])))
+            return st;
+    for (size_t k = 0; k < N_SCALES; k++) {
+        double s = 1000 / scale_n[k], total = 0;
+        bool ok = true;
+        for (int i = 0; i < EXERCISE_CASES && ok; i++) {
+            ok = fit_panel(&pn[i], s);
+            total += panel_height(&pn[i]) + (i ? GAP : 0);
+        }
+        if (ok && (total <= MAX_DRAWING_H || k + 1 == N_SCALES))
+            break;
+    }
+    double wmax = 0, total = 0;
+    for (int i = 0; i < EXERCISE_CASES; i++) {
+        wmax = fmax(wmax, pn[i].width);
+        total += panel_height(&pn[i]) + (i ? GAP : 0);
+    }
+    geo->width_mm = wmax + 2 * MARGIN;
+    geo->height_mm = total + 2 * TOP_MARGIN;
+    double top = geo->height_mm - TOP_MARGIN;
+    for (int i = 0; i < EXERCISE_CASES; i++) {
+        struct exercise_scene_panel *g = &pn[i].g;
+        double dx = (geo->width_mm - pn[i].width) / 2;
+        g->origin.x += dx;
+        if (g->break_side) {
+            g->break_x0 += dx;
+            g->break_x1 += dx;
+        }
+        g->top = top;
+        g->bottom = top - panel_height(&pn[i]);
+        g->origin.y = top - TITLE_H - g->mm_per_m * pn[i].zhi;
+        top = g->bottom - GAP;
+    }
     return RB_OK;
 }
 
@@ -283,58 +464,102 @@ static const char *layout_title(enum susp_layout l)
 }
 
 static void draw_panel(struct scene *sc, int i, const struct axle_params *a, double phi,
-                       const struct panel *pn, double top, bool with_values)
+                       const struct panel *pn, double page_w, bool with_values)
 {
-    const struct bbox *b = &pn->box;
-    double drawing_w = pn->s * (b->ymax - b->ymin);
-    struct xf f = {.s = pn->s,
-                   .x0 = (PAGE_W - drawing_w) / 2 - pn->s * b->ymin,
-                   .y0 = top - TITLE_H - pn->s * b->zmax};
-    char buf[160];
+    const struct exercise_scene_panel *g = &pn->g;
+    const struct xf f = {g->mm_per_m, g->origin.x, g->origin.y};
+    char buf[200];
 
-    snprintf(buf, sizeof buf, "<b>%d</b>   %s,  <i>φ</i> = %.0f°,  scale 1:%g", i + 1,
-             layout_title(a->layout), phi / DEG, 1000 / pn->s);
-    scene_text(sc, ROLE_TEXT, (struct vec2){MARGIN, top - 2}, buf, SCENE_ANCHOR_SE);
+    snprintf(buf, sizeof buf, "<b>%d</b>   %s,  <i>φ</i> = %.0f°,  scale 1:%g%s", i + 1,
+             layout_title(a->layout), phi / DEG, 1000 / g->mm_per_m,
+             g->break_side ? "  (broken view: heights at scale)" : "");
+    scene_text(sc, ROLE_TEXT, (struct vec2){MARGIN, g->top - 2}, buf, SCENE_ANCHOR_SE);
+    (void)page_w;
 
     /* the road, fixed; the body rolls above it */
-    scene_road(sc, pg(&f, p2(b->ymin, 0)), pg(&f, p2(b->ymax, 0)), 2.5);
+    const struct bbox *n = &pn->near;
+    if (!g->break_side) {
+        scene_road(sc, pg(&f, p2(pn->all.ymin, 0)), pg(&f, p2(pn->all.ymax, 0)), 2.5);
+    } else {
+        double yn = g->break_side > 0 ? n->ymin : n->ymax;
+        double yc = pn->sol.C.y + g->break_side * FAR_ROOM / g->mm_per_m;
+        struct vec2 r[4] = {at_yz(pn, yn, 0), at_yz(pn, pn->yb, 0), at_yz(pn, pn->yf, 0),
+                            at_yz(pn, yc, 0)};
+        if (g->break_side < 0) { /* hatching goes to the right of the direction: below */
+            scene_road(sc, r[1], r[0], 2.5);
+            scene_road(sc, r[3], r[2], 2.5);
+        } else {
+            scene_road(sc, r[0], r[1], 2.5);
+            scene_road(sc, r[2], r[3], 2.5);
+        }
+    }
     /* centre lines: the body's at reference and rolled, meeting at M */
-    double zc0 = fmin(b->zmin + 0.03, pn->sol.q - 0.05), zc1 = b->zmax - 0.04;
+    double zc0 = fmin(n->zmin + 0.03, pn->sol.q - 0.05), zc1 = n->zmax - 0.04;
     scene_line(sc, SCENE_CENTRE, ROLE_REFERENCE, pg(&f, p2(0, zc0)), pg(&f, p2(0, zc1)));
     scene_line(sc, SCENE_CENTRE, ROLE_AXIS,
                pg(&f, axle_body_to_road(&pn->rolled, p2(0, pn->sol.q))),
                pg(&f, axle_body_to_road(&pn->rolled, p2(0, zc1))));
     double arm = fmin(0.35, 0.8 * (zc1 - pn->sol.q));
     if (fabs(phi) > 1e-6 && arm > 0.05)
-        scene_angle(sc, ROLE_DIMENSION, pg(&f, pn->rolled.about), pn->s * arm, M_PI / 2,
+        scene_angle(sc, ROLE_DIMENSION, pg(&f, pn->rolled.about), g->mm_per_m * arm, M_PI / 2,
                     M_PI / 2 + phi, "<i>φ</i>");
 
     draw_pose(sc, &f, a, &pn->ref, false);
-    draw_construction(sc, &f, a, &pn->ref, &pn->sol, with_values);
+    draw_construction(sc, pn, a, with_values);
     draw_pose(sc, &f, a, &pn->rolled, true);
+}
+
+enum rb_status exercise_scene_panels(const struct exercise_set *set, double phi,
+                                     struct exercise_scene_panel out[EXERCISE_CASES])
+{
+    struct panel pn[EXERCISE_CASES];
+    struct page_size page;
+    enum rb_status st;
+    if (!set || !out || !isfinite(phi))
+        return RB_EINVAL;
+    if ((st = plan(set, phi, pn, &page)))
+        return st;
+    for (int i = 0; i < EXERCISE_CASES; i++)
+        out[i] = pn[i].g;
+    return RB_OK;
+}
+
+bool exercise_scene_page_to_road(const struct exercise_scene_panel pn[EXERCISE_CASES],
+                                 struct vec2 page, int *panel, struct point2 *road)
+{
+    for (int i = 0; i < EXERCISE_CASES; i++) {
+        const struct exercise_scene_panel *g = &pn[i];
+        if (page.y > g->top || page.y < g->bottom)
+            continue;
+        double x = page.x;
+        if (g->break_side && (x - g->break_x1) * g->break_side > 0)
+            x += g->break_side * g->far_shift;
+        else if (g->break_side && (x - g->break_x0) * g->break_side > 0)
+            return false; /* inside the break: nothing is drawn there */
+        if (panel)
+            *panel = i;
+        if (road)
+            *road = p2((x - g->origin.x) / g->mm_per_m, (page.y - g->origin.y) / g->mm_per_m);
+        return true;
+    }
+    return false;
 }
 
 enum rb_status exercise_scene_build(const struct exercise_set *set, double phi,
                                     bool with_values, struct scene *out)
 {
     struct panel pn[EXERCISE_CASES];
-    double total = 4;
+    struct page_size geo;
     enum rb_status st;
 
     if (!set || !out || !isfinite(phi))
         return RB_EINVAL;
-    for (int i = 0; i < EXERCISE_CASES; i++) {
-        if ((st = plan_panel(&set->axle[i], phi, &pn[i])))
-            return st;
-        total += pn[i].height + (i ? GAP : 0);
-    }
-    out->width_mm = PAGE_W;
-    out->height_mm = total + 2;
-    double top = out->height_mm - 3;
-    for (int i = 0; i < EXERCISE_CASES; i++) {
-        draw_panel(out, i, &set->axle[i], phi, &pn[i], top, with_values);
-        top -= pn[i].height + GAP;
-    }
+    if ((st = plan(set, phi, pn, &geo)))
+        return st;
+    out->width_mm = geo.width_mm;
+    out->height_mm = geo.height_mm;
+    for (int i = 0; i < EXERCISE_CASES; i++)
+        draw_panel(out, i, &set->axle[i], phi, &pn[i], geo.width_mm, with_values);
     return scene_ok(out) ? RB_OK : RB_ENOMEM;
 }
 

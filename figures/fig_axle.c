@@ -203,8 +203,9 @@ static enum rb_status panel_about(struct scene *sc, const struct axle_params *a,
     double ztop = fmax(R.z, 0.55) + 0.12, zbot = fmin(R.z, 0) - 0.05;
     scene_line(sc, SCENE_CENTRE, ROLE_AXIS, fig_fv(&v, (struct point2){R.y, zbot}),
                fig_fv(&v, (struct point2){R.y, ztop}));
-    /* M_i sits near the body's lower edge: its label goes below right, clear of it */
-    static const enum scene_anchor label_at[3] = {SCENE_ANCHOR_SE, SCENE_ANCHOR_NE,
+    /* M_i sits between the road and the body's lower edge: its label goes to the
+     * right, level with it (below right it would sit on the road line) */
+    static const enum scene_anchor label_at[3] = {SCENE_ANCHOR_E, SCENE_ANCHOR_NE,
                                                   SCENE_ANCHOR_E};
     scene_point(sc, ROLE_POINT, fig_fv(&v, R), about_labels[about], label_at[about]);
     fig_contacts(sc, &v, &p, ROLE_POINT);
@@ -365,8 +366,9 @@ static enum rb_status build_9_5(const struct vehicle *veh, const double *val, st
         fig_draw_axle(sc, &v, &a, &p, false);
         scene_line(sc, SCENE_CENTRE, ROLE_AXIS, fig_fv(&v, (struct point2){p.about.y, -0.05}),
                    fig_fv(&v, (struct point2){p.about.y, 0.75}));
+        /* a swing arm's pivots sit level with M_i: its label goes above them */
         scene_point(sc, ROLE_POINT, fig_fv(&v, p.about), "<i>M</i><sub><i>i</i></sub>",
-                    SCENE_ANCHOR_SE);
+                    a.layout == SUSP_SWING_ARM ? SCENE_ANCHOR_NE : SCENE_ANCHOR_E);
         fig_contacts(sc, &v, &p, ROLE_POINT);
         char tt[64];
         metres(tt, sizeof tt, "<i>t</i><sub><i>i</i></sub>", p.track);

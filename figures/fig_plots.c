@@ -61,7 +61,8 @@ enum rb_status fig_plot_run(const struct dyn_run *run, const char *title, struct
     static const char *const ylabels[4] = {"<i>φ</i> (°)", "<i>a</i><sub><i>y</i></sub> (m/s²)",
                                            "Δ<i>Z</i><sub>1</sub> (kN)",
                                            "Δ<i>Z</i><sub>2</sub> (kN)"};
-    const double ph = 30, gap = 9;
+    /* the panels share the time axis: its numbers only under the last one */
+    const double ph = 30, gap = 7;
     struct plot_series legend[2];
     enum rb_status st = RB_OK;
     for (int k = 0; k < 4 && !st; k++) {
@@ -80,7 +81,7 @@ enum rb_status fig_plot_run(const struct dyn_run *run, const char *title, struct
                                  .x0 = t[0],
                                  .x1 = t[n - 1],
                                  .zero_line = true,
-                                 .x_tick_labels = true};
+                                 .x_tick_labels = k == 3};
         st = plot_draw(sc, (struct vec2){0, -k * (ph + gap)}, PLOT_W, ph, &spec);
     }
     if (!st) {
@@ -228,11 +229,12 @@ static enum rb_status build_modes(const struct vehicle *veh, const double *val,
         if (!isnan(f[1][i]))
             first = i;
     if (first > 0) {
+        /* under the speed axis, where it covers no curve */
         char note[128];
-        snprintf(note, sizeof note, "below %.0f km/h the yaw/sideslip mode is overdamped",
-                 kmh[first]);
-        struct scene_item *it = scene_text(sc, ROLE_TEXT, (struct vec2){PLOT_W - 2, 2}, note,
-                                           SCENE_ANCHOR_NW);
+        snprintf(note, sizeof note, "Below %.0f km/h the yaw/sideslip mode is overdamped "
+                 "(real eigenvalues): no frequency.", kmh[first]);
+        struct scene_item *it = scene_text(sc, ROLE_TEXT, (struct vec2){PLOT_W / 2, -(ph + gap) - 11},
+                                           note, SCENE_ANCHOR_S);
         if (it)
             it->text_size = 8;
     }

@@ -226,15 +226,15 @@ static enum rb_status build_9_8(const struct vehicle *car, const double *val, st
     /* the middles of the two tracks: they slide apart as the body rolls */
     double mf = (pf.wheel[0].contact.y + pf.wheel[1].contact.y) / 2;
     double mr = (pr.wheel[0].contact.y + pr.wheel[1].contact.y) / 2;
-    char t[64];
-    snprintf(t, sizeof t, "%.0f mm", fabs(mf - mr) * 1000);
+    char t[96];
+    snprintf(t, sizeof t, "middles of the front and rear tracks, %.0f mm apart",
+             fabs(mf - mr) * 1000);
     scene_line(sc, SCENE_THIN, ROLE_DIMENSION, fig_fv(&v, (struct point2){mf, 0}),
                fig_fv(&v, (struct point2){mf, -0.12}));
     scene_line(sc, SCENE_THIN, ROLE_REFERENCE, fig_fv(&v, (struct point2){mr, 0}),
                fig_fv(&v, (struct point2){mr, -0.12}));
     small(scene_text(sc, ROLE_TEXT, fig_fv(&v, (struct point2){(mf + mr) / 2, -0.14}),
-                     "middles of the front and rear tracks", SCENE_ANCHOR_S));
-    (void)t;
+                     t, SCENE_ANCHOR_S));
     double cursor = ba.y0 - 10;
     fig_place_below(sc, first_b, (ba.x0 + ba.x1) / 2, &cursor, 0);
     struct fig_bbox bb = fig_items_bbox(sc, first_b);
@@ -251,7 +251,10 @@ const struct fig_def fig_def_9_8 = {
     .caption = "Side view: the track invariant points M1 and M2 at different heights, and the "
                "vehicle invariant point M on the line between them, below G. Front view: "
                "front axle (thick) and rear axle (dashed) of the rolled body; the two tracks "
-               "slide sideways relative to each other, while M stays central.",
+               "slide sideways relative to each other, while M stays central. The rear axle is "
+               "a swing arm by default (rear=vehicle draws the car's own): the built-in car has "
+               "M1 and M2 at almost the same height, so M1, M2 and M would nearly coincide and "
+               "the idea would not show.",
     .book_figure = "Fig. 9.8",
     .batch = true,
     .params = p_9_8,

@@ -5,15 +5,31 @@
  *              sequences (eqs. 9.1, 9.5-9.8 and their relatives), pitch up to
  *              +-90 deg so that gimbal lock can be reached;
  *   "rates"    how far the first-order angular velocity (9.10) and the no-pitch
- *              form (9.12) stray from the exact (9.9), against the roll angle.
+ *              form (9.12) stray from the exact (9.9), against the roll angle;
+ *   "axle-roll" one axle in front view (Section 9.5.1, Figs 9.4-9.7) with every
+ *              choice a number the lesson keys can step: the layout (1 swing arm,
+ *              2 MacPherson strut, 3 double wishbone, the order of Fig. 9.5), the
+ *              body point rolled about (-1 B_i, 0 M_i, 1 T_i), the roll, a lift
+ *              (jacking, with the centre Q_z of the combined motion) and, with
+ *              compare = 1, the rolls about the other two points drawn thin;
+ *   "vip-roll" both axles (Section 9.5.2, Figs 9.8, 9.9): the side view with M1,
+ *              M2, the line through them, M below G and O1 below M, or the front
+ *              view of both axles rolled about M with the middles of the tracks.
+ * They are drawn for the terminal as much as for paper: few lines, short labels.
+ * The poses are those of model/axle.h on the built-in car, the numbers beside them
+ * come from lessons/readout.c with the same layout numbering.
  */
 #include "registry.h"
 
 #include <math.h>
 #include <stdio.h>
 
+#include "axle.h"
 #include "axonometric.h"
+#include "fig_axle.h"
+#include "fig_common.h"
 #include "rotation.h"
+#include "vip.h"
 
 #define DEG (M_PI / 180.0)
 
@@ -186,5 +202,279 @@ static const struct fig_def fig_def_rates = {
     .build = build_rates,
 };
 
-const struct fig_def *const lesson_scene_defs[] = {&fig_def_box_seq, &fig_def_rates};
+/* --- axle-roll ------------------------------------------------------------ */
+
+static const struct fig_param_spec p_axle_roll[] = {
+    {"phi", FIGP_NUMBER, 6, -10, 10, 1, "deg", NULL, "roll angle φ (positive left side up)"},
+    {"layout", FIGP_NUMBER, 2, 1, 3, 1, "", NULL,
+     "1 swing arm, 2 MacPherson strut, 3 double wishbone (a default axle of the built-in car)"},
+    {"about", FIGP_NUMBER, 0, -1, 1, 1, "", NULL,
+     "the body point rolled about: -1 B_i (0.30 m below M_i), 0 M_i, 1 T_i (0.35 m above)"},
+    {"lift", FIGP_NUMBER, 0, -50, 50, 5, "mm", NULL, "lift of the body after the roll (jacking)"},
+    {"compare", FIGP_NUMBER, 0, 0, 1, 1, "", NULL,
+     "1: also draw the rolls about the other two points, thin"},
+    {"lines", FIGP_NUMBER, 0, 0, 1, 1, "", NULL,
+     "1: the lines from each contact through its centre C, meeting at the no-roll centre Q"},
+};
+
+/* The layout numbers of the lesson scenes (lessons/readout.c numbers them alike). */
+static enum susp_layout scene_layout(double v)
+{
+    int k = (int)lround(v);
+    return k == 1 ? SUSP_SWING_ARM : k == 3 ? SUSP_DOUBLE_WISHBONE : SUSP_MACPHERSON;
+}
+
+static const char *scene_layout_name(double v)
+{
+    int k = (int)lround(v);
+    return k == 1 ? "swing arm" : k == 3 ? "double wishbone" : "MacPherson strut";
+}
+
+static const char *short_layout_name(double v)
+{
+    int k = (int)lround(v);
+    return k == 1 ? "swing arm" : k == 3 ? "wishbones" : "MacPherson";
+}
+
+static enum axle_about scene_about(double v)
+{
+    return v < -0.5 ? AXLE_ABOUT_B : v > 0.5 ? AXLE_ABOUT_T : AXLE_ABOUT_M;
+}
+
+static const char *const point_label[3] = {"<i>M</i><sub><i>i</i></sub>",
+                                           "<i>T</i><sub><i>i</i></sub>",
+                                           "<i>B</i><sub><i>i</i></sub>"};
+
+static void body_outline(struct scene *sc, const struct fig_fv *v, const struct axle_pose *p,
+                         enum scene_style st, enum scene_role role)
+{
+    struct vec2 o[AXLE_BODY_OUTLINE_N];
+    for (int i = 0; i < AXLE_BODY_OUTLINE_N; i++)
+        o[i] = fig_fv(v, p->body_outline[i]);
+    scene_polygon(sc, st, role, o, AXLE_BODY_OUTLINE_N, false);
+}
+
+/* The fixed point of road = o + Rot(phi) body, as in lessons/readout.c. */
+static bool motion_centre(double phi, struct point2 o, struct point2 *c)
+{
+    double cs = cos(phi), sn = sin(phi), det = 2.0 * (1.0 - cs);
+    if (!(fabs(phi) > 1e-9) || !(det > 0))
+        return false;
+    c->y = ((1.0 - cs) * o.y - sn * o.z) / det;
+    c->z = (sn * o.y + (1.0 - cs) * o.z) / det;
+    return true;
+}
+
+static enum rb_status build_axle_roll(const struct vehicle *veh, const double *val,
+                                      struct scene *sc)
+{
+    sc->width_mm = 120;
+    sc->height_mm = 80;
+    struct axle_params a;
+    vehicle_default_axle(&veh->front, scene_layout(val[1]), &a);
+    const double phi = val[0] * DEG, lift = val[3] / 1000.0;
+    enum axle_about about = scene_about(val[2]);
+    struct axle_pose p0, p, other[3];
+    struct axle_pose_in in0 = {.about = about}, in = {.phi = phi, .about = about, .heave = lift};
+    enum rb_status st = axle_pose(&a, &in0, &p0);
+    if (!st)
+        st = axle_pose(&a, &in, &p);
+    bool compare = val[4] > 0.5;
+    for (int k = 0; compare && !st && k < 3; k++) {
+        struct axle_pose_in ink = {.phi = phi, .about = (enum axle_about)k, .heave = lift};
+        st = axle_pose(&a, &ink, &other[k]);
+    }
+    if (st)
+        return st;
+    struct fig_fv v = {{0, 0}, 40};
+    double half = a.t / 2 + 0.3;
+    fig_road(sc, &v, -half, half);
+    body_outline(sc, &v, &p0, SCENE_HIDDEN, ROLE_REFERENCE);
+    for (int k = 0; compare && k < 3; k++) {
+        if (k == (int)about)
+            continue;
+        body_outline(sc, &v, &other[k], SCENE_THIN, ROLE_REFERENCE);
+        fig_contacts(sc, &v, &other[k], ROLE_REFERENCE);
+        scene_point(sc, ROLE_REFERENCE, fig_fv(&v, other[k].about), point_label[k],
+                    SCENE_ANCHOR_W);
+    }
+    fig_draw_axle(sc, &v, &a, &p, false);
+    /* the vertical through the point rolled about, down to the road */
+    struct point2 R = p.about;
+    scene_line(sc, SCENE_CENTRE, ROLE_AXIS, fig_fv(&v, (struct point2){R.y, fmin(R.z, 0) - 0.04}),
+               fig_fv(&v, (struct point2){R.y, fmax(R.z, 0.45) + 0.1}));
+    scene_point(sc, ROLE_HIGHLIGHT, fig_fv(&v, R), point_label[about], SCENE_ANCHOR_E);
+    fig_contacts(sc, &v, &p, ROLE_POINT);
+    /* Kennedy's lines: contact, instantaneous centre C, no-roll centre Q */
+    if (val[5] > 0.5 && !p.q_at_infinity && fabs(p.q_centre.y) < half &&
+        fabs(p.q_centre.z) < 1.2) {
+        for (int j = 0; j < 2; j++) {
+            const struct axle_wheel_pose *w = &p.wheel[j];
+            scene_line(sc, SCENE_THIN, ROLE_DIMENSION, fig_fv(&v, w->contact),
+                       fig_fv(&v, p.q_centre));
+            if (!w->ic_at_infinity && fabs(w->ic.y) < half && w->ic.z > -0.2 && w->ic.z < 1.2)
+                scene_point(sc, ROLE_DIMENSION, fig_fv(&v, w->ic), "<i>C</i>",
+                            j ? SCENE_ANCHOR_NW : SCENE_ANCHOR_NE);
+        }
+        /* at rest Q is at M_i: one label there is enough */
+        bool apart = hypot(p.q_centre.y - p.about.y, p.q_centre.z - p.about.z) > 0.03;
+        scene_point(sc, ROLE_DIMENSION, fig_fv(&v, p.q_centre), apart ? "<i>Q</i>" : NULL,
+                    SCENE_ANCHOR_W);
+    }
+    /* the middle of the two contacts, a tick below the road */
+    double mid = (p.wheel[0].contact.y + p.wheel[1].contact.y) / 2;
+    scene_line(sc, SCENE_THICK, ROLE_HIGHLIGHT, fig_fv(&v, (struct point2){mid, 0}),
+               fig_fv(&v, (struct point2){mid, -0.09}));
+    /* the distances from the vertical to each contact, under the road */
+    char t[64];
+    double low = fmin(R.z, 0) - 0.14;
+    for (int j = 0; j < 2; j++) {
+        double c = p.wheel[j].contact.y;
+        snprintf(t, sizeof t, "%.3f", fabs(c - R.y));
+        scene_text(sc, ROLE_DIMENSION, fig_fv(&v, (struct point2){(c + R.y) / 2, low}), t,
+                   SCENE_ANCHOR_C);
+    }
+    /* with a lift, the centre of the whole motion (Fig. 9.7) when it is on the picture */
+    struct point2 c;
+    if (fabs(lift) > 1e-6 && motion_centre(phi, p.body_origin, &c)) {
+        if (fabs(c.y) < half && c.z > -0.4 && c.z < 1.2)
+            scene_point(sc, ROLE_HIGHLIGHT, fig_fv(&v, c), "<i>Q</i><sub><i>z</i></sub>",
+                        SCENE_ANCHOR_W);
+        else
+            scene_text(sc, ROLE_HIGHLIGHT,
+                       fig_fv(&v, (struct point2){c.y > 0 ? half : -half, 0.9}),
+                       c.y > 0 ? "<i>Q</i><sub><i>z</i></sub> far left →"
+                               : "← <i>Q</i><sub><i>z</i></sub> far right",
+                       c.y > 0 ? SCENE_ANCHOR_E : SCENE_ANCHOR_W);
+    }
+    snprintf(t, sizeof t, "%s, about %s", scene_layout_name(val[1]),
+             point_label[about]);
+    scene_text(sc, ROLE_TEXT, fig_fv(&v, (struct point2){-half, fig_pose_top(&a, &p) + 0.1}), t,
+               SCENE_ANCHOR_NE);
+    fig_fit(sc, 4);
+    return scene_ok(sc) ? RB_OK : RB_ENOMEM;
+}
+
+static const struct fig_def fig_def_axle_roll = {
+    .id = "axle-roll",
+    .title = "One axle rolled about a chosen body point",
+    .caption = "Front view of one axle of a chosen layout, the body rolled about M_i, T_i or "
+               "B_i and optionally lifted: dashed the body at rest, the vertical through the "
+               "point, a tick at the middle of the contacts and the distances to them.",
+    .book_figure = NULL,
+    .batch = false,
+    .params = p_axle_roll,
+    .nparams = sizeof p_axle_roll / sizeof p_axle_roll[0],
+    .build = build_axle_roll,
+};
+
+/* --- vip-roll -------------------------------------------------------------- */
+
+static const char *const view_names[] = {"side", "front", NULL};
+
+static const struct fig_param_spec p_vip_roll[] = {
+    {"phi", FIGP_NUMBER, 6, -15, 15, 1, "deg", NULL, "roll angle φ of the front view"},
+    {"front", FIGP_NUMBER, 2, 1, 3, 1, "", NULL,
+     "front layout: 1 swing arm, 2 MacPherson strut, 3 double wishbone"},
+    {"rear", FIGP_NUMBER, 1, 1, 3, 1, "", NULL,
+     "rear layout: 1 swing arm, 2 MacPherson strut, 3 double wishbone"},
+    {"view", FIGP_CHOICE, 0, 0, 1, 1, "", view_names,
+     "side: M1, M2, M, G and O1; front: both axles rolled about M"},
+};
+
+static enum rb_status build_vip_roll(const struct vehicle *car, const double *val,
+                                     struct scene *sc)
+{
+    sc->width_mm = 120;
+    sc->height_mm = 80;
+    struct vehicle veh = *car;
+    vehicle_default_axle(&car->front, scene_layout(val[1]), &veh.front);
+    vehicle_default_axle(&car->rear, scene_layout(val[2]), &veh.rear);
+    struct vip vp;
+    enum rb_status st = vip_compute(&veh, &vp);
+    if (st)
+        return st;
+    const double phi = val[0] * DEG;
+    char t[96];
+    if (lround(val[3]) == 0) {
+        /* side view, the car facing right: x forward from G */
+        const double s = 30, R1 = veh.front.tyre_radius, R2 = veh.rear.tyre_radius;
+        double x0 = -veh.a2 - 0.7, x1 = veh.a1 + 0.7;
+#define SV(x, z) ((struct vec2){s * (x), s * (z)})
+        scene_road(sc, SV(x0, 0), SV(x1, 0), 2.6);
+        scene_circle(sc, SCENE_THIN, ROLE_WHEEL, SV(veh.a1, R1), s * R1, false);
+        scene_circle(sc, SCENE_THIN, ROLE_WHEEL, SV(-veh.a2, R2), s * R2, false);
+        /* the line through M2 and M1, a little past both */
+        double k = (vp.Q1.z - vp.Q2.z) / (vp.Q1.x - vp.Q2.x);
+        double e0 = vp.Q2.x - 0.5, e1 = vp.Q1.x + 0.5;
+        scene_line(sc, SCENE_CENTRE, ROLE_AXIS, SV(e0, vp.Q2.z + k * (e0 - vp.Q2.x)),
+                   SV(e1, vp.Q2.z + k * (e1 - vp.Q2.x)));
+        scene_line(sc, SCENE_THIN, ROLE_AXIS, SV(0, 0), SV(0, vp.G.z + 0.15));
+        scene_point(sc, ROLE_POINT, SV(0, vp.G.z), "<i>G</i>", SCENE_ANCHOR_E);
+        scene_point(sc, ROLE_POINT, SV(vp.Q1.x, vp.Q1.z), "<i>M</i><sub>1</sub>",
+                    SCENE_ANCHOR_NE);
+        scene_point(sc, ROLE_POINT, SV(vp.Q2.x, vp.Q2.z), "<i>M</i><sub>2</sub>",
+                    SCENE_ANCHOR_NW);
+        scene_point(sc, ROLE_HIGHLIGHT, SV(0, vp.d), "<i>M</i>", SCENE_ANCHOR_E);
+        scene_point(sc, ROLE_HIGHLIGHT, SV(0, 0), "<i>O</i><sub>1</sub>", SCENE_ANCHOR_SE);
+        snprintf(t, sizeof t, "front %s, rear %s", short_layout_name(val[1]),
+                 short_layout_name(val[2]));
+        scene_text(sc, ROLE_TEXT, SV(x0, vp.G.z + 0.35), t, SCENE_ANCHOR_NE);
+#undef SV
+    } else {
+        /* front view: both axles rolled about M, the front one drawn, the rear one dashed */
+        struct axle_pose_in in = {.phi = phi, .about = AXLE_ABOUT_HEIGHT, .about_height = vp.d};
+        struct axle_pose pf, pr;
+        st = axle_pose(&veh.front, &in, &pf);
+        if (!st)
+            st = axle_pose(&veh.rear, &in, &pr);
+        if (st)
+            return st;
+        struct fig_fv v = {{0, 0}, 40};
+        double half = fmax(veh.front.t, veh.rear.t) / 2 + 0.3;
+        fig_road(sc, &v, -half, half);
+        fig_draw_axle(sc, &v, &veh.rear, &pr, true);
+        fig_draw_axle(sc, &v, &veh.front, &pf, false);
+        struct point2 M = axle_body_to_road(&pf, (struct point2){0, vp.d});
+        struct point2 M1 = axle_body_to_road(&pf, (struct point2){0, vp.q1});
+        struct point2 M2 = axle_body_to_road(&pr, (struct point2){0, vp.q2});
+        scene_line(sc, SCENE_CENTRE, ROLE_AXIS, fig_fv(&v, (struct point2){M.y, -0.04}),
+                   fig_fv(&v, (struct point2){M.y, vp.G.z + 0.1}));
+        scene_point(sc, ROLE_POINT, fig_fv(&v, M1), "<i>M</i><sub>1</sub>", SCENE_ANCHOR_W);
+        scene_point(sc, ROLE_POINT, fig_fv(&v, M2), "<i>M</i><sub>2</sub>", SCENE_ANCHOR_W);
+        scene_point(sc, ROLE_HIGHLIGHT, fig_fv(&v, M), "<i>M</i>", SCENE_ANCHOR_E);
+        scene_point(sc, ROLE_HIGHLIGHT, fig_fv(&v, (struct point2){M.y, 0}),
+                    "<i>O</i><sub>1</sub>", SCENE_ANCHOR_SE);
+        fig_contacts(sc, &v, &pf, ROLE_POINT);
+        fig_contacts(sc, &v, &pr, ROLE_REFERENCE);
+        /* the middles of the two tracks: ticks below the road */
+        double mf = (pf.wheel[0].contact.y + pf.wheel[1].contact.y) / 2;
+        double mr = (pr.wheel[0].contact.y + pr.wheel[1].contact.y) / 2;
+        scene_line(sc, SCENE_THICK, ROLE_HIGHLIGHT, fig_fv(&v, (struct point2){mf, 0}),
+                   fig_fv(&v, (struct point2){mf, -0.12}));
+        scene_line(sc, SCENE_THICK, ROLE_REFERENCE, fig_fv(&v, (struct point2){mr, -0.12}),
+                   fig_fv(&v, (struct point2){mr, -0.22}));
+        scene_text(sc, ROLE_TEXT, fig_fv(&v, (struct point2){-half, fig_pose_top(&veh.front, &pf)
+                                                                      + 0.1}),
+                   "front axle, rear axle dashed", SCENE_ANCHOR_NE);
+    }
+    fig_fit(sc, 4);
+    return scene_ok(sc) ? RB_OK : RB_ENOMEM;
+}
+
+static const struct fig_def fig_def_vip_roll = {
+    .id = "vip-roll",
+    .title = "Track and vehicle invariant points",
+    .caption = "Side view: M1 and M2 at the heights of the front and rear no-roll centres, "
+               "M on the line between them below G, O1 on the road below M. Front view: both "
+               "axles rolled about M, with a tick at the middle of each track.",
+    .book_figure = NULL,
+    .batch = false,
+    .params = p_vip_roll,
+    .nparams = sizeof p_vip_roll / sizeof p_vip_roll[0],
+    .build = build_vip_roll,
+};
+
+const struct fig_def *const lesson_scene_defs[] = {&fig_def_box_seq, &fig_def_rates,
+                                                   &fig_def_axle_roll, &fig_def_vip_roll};
 const size_t lesson_scene_count = sizeof lesson_scene_defs / sizeof lesson_scene_defs[0];

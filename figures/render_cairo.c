@@ -338,8 +338,6 @@ static void draw_dimension(const struct page *pg, const struct scene_item *it,
     double s = inside ? 1 : -1;
     arrowhead(pg, a, -s * ux, -s * uy, false, ROLE_DIMENSION);
     arrowhead(pg, b, s * ux, s * uy, false, ROLE_DIMENSION);
-    struct vec2 m = {(a.x + b.x) / 2, (a.y + b.y) / 2};
-    draw_text_dir(pg, m, sg * lx, sg * ly, 0.8, it->text, text_size(pg, it), ROLE_TEXT);
 }
 
 static void draw_angle(const struct page *pg, const struct scene_item *it, const struct vec2 *p)
@@ -364,10 +362,6 @@ static void draw_angle(const struct page *pg, const struct scene_item *it, const
         if (n > 0)
             arrowhead(pg, tip, ux / n, uy / n, false, it->role);
     }
-    double am = (a0 + a1) / 2;
-    struct vec2 m = {c.x + r * cos(am), c.y + r * sin(am)};
-    draw_text_dir(pg, m, cos(am), sin(am), LABEL_GAP, it->text, text_size(pg, it),
-                  text_role(it->role));
 }
 
 static void draw_arrow(const struct page *pg, const struct scene_item *it, const struct vec2 *p)
@@ -387,13 +381,55 @@ static void draw_arrow(const struct page *pg, const struct scene_item *it, const
         cairo_stroke(cr);
     }
     arrowhead(pg, p[1], ux, uy, thick, it->role);
-    if (it->text) {
+}
+
+/* The text of an item, drawn after every line of the scene so that its white halo
+ * clears the lines it crosses (a draughtsman breaks a line under a label). */
+static void draw_item_text(const struct page *pg, const struct scene_item *it)
+{
+    const struct vec2 *p = scene_item_pts(pg->sc, it);
+    if (!it->text || !it->text[0] || it->npts < 1)
+        return;
+    double size = text_size(pg, it);
+    switch (it->kind) {
+    case SCENE_DIMENSION: {
+        if (it->npts < 2)
+            return;
+        double dx = p[1].x - p[0].x, dy = p[1].y - p[0].y, len = hypot(dx, dy);
+        if (len <= 0)
+            return;
+        double lx = -dy / len, ly = dx / len, off = it->r, sg = off >= 0 ? 1 : -1;
+        struct vec2 m = {(p[0].x + p[1].x) / 2 + off * lx, (p[0].y + p[1].y) / 2 + off * ly};
+        draw_text_dir(pg, m, sg * lx, sg * ly, 0.8, it->text, size, ROLE_TEXT);
+        break;
+    }
+    case SCENE_ANGLE: {
+        double am = (it->a0 + it->a1) / 2;
+        struct vec2 m = {p[0].x + it->r * cos(am), p[0].y + it->r * sin(am)};
+        draw_text_dir(pg, m, cos(am), sin(am), LABEL_GAP, it->text, size, text_role(it->role));
+        break;
+    }
+    case SCENE_ARROW: {
+        if (it->npts < 2)
+            return;
+        double dx = p[1].x - p[0].x, dy = p[1].y - p[0].y, len = hypot(dx, dy);
+        if (len <= 0)
+            return;
         if (it->anchor == SCENE_ANCHOR_C) /* centred on the head is never wanted */
-            draw_text_dir(pg, p[1], ux, uy, LABEL_GAP, it->text, text_size(pg, it),
+            draw_text_dir(pg, p[1], dx / len, dy / len, LABEL_GAP, it->text, size,
                           text_role(it->role));
         else
-            draw_text(pg, p[1], it->anchor, LABEL_GAP, it->text, text_size(pg, it),
-                      text_role(it->role));
+            draw_text(pg, p[1], it->anchor, LABEL_GAP, it->text, size, text_role(it->role));
+        break;
+    }
+    case SCENE_POINT:
+        draw_text(pg, p[0], it->anchor, LABEL_GAP + DOT_R, it->text, size, text_role(it->role));
+        break;
+    case SCENE_TEXT:
+        draw_text(pg, p[0], it->anchor, 0.4, it->text, size, text_role(it->role));
+        break;
+    default:
+        break;
     }
 }
 
@@ -464,8 +500,6 @@ static void draw_item(const struct page *pg, const struct scene_item *it)
             set_style(pg, SCENE_THIN, it->role);
             cairo_stroke(cr);
         }
-        draw_text(pg, p[0], it->anchor, LABEL_GAP + DOT_R, it->text, text_size(pg, it),
-                  text_role(it->role));
         break;
     }
     case SCENE_ANGLE:
@@ -476,12 +510,7 @@ static void draw_item(const struct page *pg, const struct scene_item *it)
         if (it->npts >= 2)
             draw_arrow(pg, it, p);
         break;
-    case SCENE_TEXT:
-        if (it->npts >= 1)
-            draw_text(pg, p[0], it->anchor, 0.4, it->text, text_size(pg, it),
-                      text_role(it->role));
-        break;
-    default:
+    default: /* SCENE_TEXT: text only (draw_item_text) */
         break;
     }
 }
@@ -538,6 +567,8 @@ static void draw_scene(cairo_t *cr, const struct scene *sc, double scale, const 
     struct page pg = {.cr = cr, .pctx = pctx, .font = font, .sc = sc, .h = sc->height_mm};
     for (size_t i = 0; i < sc->nitems; i++)
         draw_item(&pg, &sc->items[i]);
+    for (size_t i = 0; i < sc->nitems; i++)
+        draw_item_text(&pg, &sc->items[i]);
 
     pango_font_description_free(font);
     g_object_unref(pctx);

@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "measure.h"
 #include "numparse.h"
 
 /* --- light markup ------------------------------------------------------- */
@@ -92,7 +93,10 @@ static size_t script(struct sink *s, const char *p, bool sup, bool unicode)
             end = start + strlen(start);
     } else {
         end = p + 1;
-        if ((unsigned char)*p >= 0x80) /* one whole UTF-8 character */
+        size_t sn;
+        if (*p == '\\' && find_symbol(p + 1, &sn) >= 0) /* "k_\phi": the symbol is the group */
+            end = p + 1 + sn;
+        else if ((unsigned char)*p >= 0x80) /* one whole UTF-8 character */
             while ((unsigned char)*end >= 0x80 && (unsigned char)*end < 0xC0)
                 end++;
     }
@@ -293,6 +297,7 @@ struct parser {
     bool have_question_answer;
     bool step_has_scene;
     bool step_has_controls;     /* an adjust or readout line in this step */
+    bool step_has_terms;        /* a terms line in this step (inherited ones are replaced) */
 };
 
 static enum rb_status fail(struct parser *ps, int line, const char *fmt, ...)
@@ -367,6 +372,9 @@ static enum rb_status do_scene(struct parser *ps, char *rest)
     fig_defaults(def, st->values);
     st->nadjust = 0;
     st->nreadouts = 0;
+    st->has_live = false;
+    st->nterms = 0;
+    st->measure = false;
     ps->step_has_scene = true;
     while (*rest) {
         char *kv = split_word(rest, &rest);
@@ -466,6 +474,90 @@ static enum rb_status do_readout(struct parser *ps, char *rest)
     return RB_OK;
 }
 
+/* Keys a step feature takes in the lesson view: its adjust letters must differ. */
+static const char live_keys[] = "rs", measure_keys[] = "m";
+
+static enum rb_status do_live(struct parser *ps, char *rest)
+{
+    struct lesson_step *st = ps->step;
+    if (!ps->step_has_scene)
+        return fail(ps, ps->line, "live comes after the step's scene line");
+    if (st->has_live)
+        return fail(ps, ps->line, "a step has at most one live line");
+    for (const char *const *k = live_scene_keys; *k; k++) {
+        int i = fig_param_index(st->scene, *k);
+        if (i < 0 || st->scene->params[i].kind != FIGP_NUMBER)
+            return fail(ps, ps->line, "live needs a scene with the number '%s' (e.g. plot-step); "
+                        "'%s' lacks it", *k, st->scene->id);
+    }
+    char why[200];
+    if (live_parse(rest, &st->live, why, sizeof why) != RB_OK)
+        return fail(ps, ps->line, "%s", why);
+    st->has_live = true;
+    ps->step_has_controls = true;
+    return RB_OK;
+}
+
+static enum rb_status do_terms(struct parser *ps, char *rest)
+{
+    struct lesson_step *st = ps->step;
+    if (!st->has_live)
+        return fail(ps, ps->line, "terms shows a live run's terms: put it after a live line");
+    if (!ps->step_has_terms) /* the step's own terms replace the previous step's */
+        st->nterms = 0;
+    ps->step_has_terms = true;
+    if (st->nterms >= LESSON_MAX_TERMS)
+        return fail(ps, ps->line, "at most %d terms lines per step", LESSON_MAX_TERMS);
+    char *name = split_word(rest, &rest);
+    if (*rest || !*name)
+        return fail(ps, ps->line, "terms NAME (lateral, roll, yaw or transfer)");
+    char why[160];
+    if (live_terms_parse(name, &st->terms[st->nterms], why, sizeof why) != RB_OK)
+        return fail(ps, ps->line, "%s", why);
+    for (size_t i = 0; i < st->nterms; i++)
+        if (st->terms[i] == st->terms[st->nterms])
+            return fail(ps, ps->line, "terms %s appears twice in this step", name);
+    st->nterms++;
+    ps->step_has_controls = true;
+    return RB_OK;
+}
+
+static enum rb_status do_measure(struct parser *ps, char *rest)
+{
+    struct lesson_step *st = ps->step;
+    if (!st->scene)
+        return fail(ps, ps->line, "measure needs a scene line first");
+    if (*rest)
+        return fail(ps, ps->line, "measure takes no words");
+    if (!measure_supported(st->scene))
+        return fail(ps, ps->line, "scene '%s' has no scale for a ruler (use 9.10 or "
+                    "exercise-practice)", st->scene->id);
+    st->measure = true;
+    ps->step_has_controls = true;
+    return RB_OK;
+}
+
+/* The step's adjust letters against the keys its features take. */
+static enum rb_status check_feature_keys(struct parser *ps, const struct lesson_step *st)
+{
+    for (size_t i = 0; i < st->nadjust; i++) {
+        const char k[2] = {st->adjust[i].key_dec, st->adjust[i].key_inc};
+        for (int j = 0; j < 2; j++) {
+            if (!k[j])
+                continue;
+            if (st->has_live && strchr(live_keys, k[j]))
+                return fail(ps, st->line, "key '%c' restarts or pauses the live run in this "
+                            "step; choose another letter for %s", k[j],
+                            st->scene->params[st->adjust[i].param].key);
+            if (st->measure && strchr(measure_keys, k[j]))
+                return fail(ps, st->line, "key '%c' starts the ruler in this step; choose "
+                            "another letter for %s", k[j],
+                            st->scene->params[st->adjust[i].param].key);
+        }
+    }
+    return RB_OK;
+}
+
 static enum rb_status do_question(struct parser *ps, char *rest)
 {
     struct lesson_question *q = &ps->step->question;
@@ -476,10 +568,37 @@ static enum rb_status do_question(struct parser *ps, char *rest)
         q->kind = LESSON_Q_NUMBER;
     else if (strcmp(kind, "choice") == 0)
         q->kind = LESSON_Q_CHOICE;
+    else if (strcmp(kind, "exercise") == 0)
+        q->kind = LESSON_Q_EXERCISE;
     else
-        return fail(ps, ps->line, "question is 'number' or 'choice', not '%s'", kind);
+        return fail(ps, ps->line, "question is 'number', 'choice' or 'exercise', not '%s'",
+                    kind);
     q->line = ps->line;
     q->correct = -1;
+    if (q->kind == LESSON_Q_EXERCISE) {
+        /* question exercise ratio|camber CASE: the model knows the answer */
+        char *what = split_word(rest, &rest);
+        char *num = split_word(rest, &rest);
+        if (strcmp(what, "ratio") != 0 && strcmp(what, "camber") != 0)
+            return fail(ps, ps->line, "question exercise ratio|camber CASE (CASE 1-%d)",
+                        EXERCISE_CASES);
+        char *end;
+        long c = strtol(num, &end, 10);
+        if (!*num || *end || c < 1 || c > EXERCISE_CASES)
+            return fail(ps, ps->line, "question exercise %s CASE: CASE is 1 to %d", what,
+                        EXERCISE_CASES);
+        if (!measure_supported(ps->step->scene))
+            return fail(ps, ps->line, "an exercise question needs the scene 9.10 or "
+                        "exercise-practice, not '%s'", ps->step->scene->id);
+        q->ex_case = (int)c - 1;
+        q->ex_camber = what[0] == 'c';
+        snprintf(q->unit, sizeof q->unit, "%s", q->ex_camber ? "deg" : "");
+        ps->have_question_answer = true; /* from the model */
+        if (*rest && append_text(&q->prompt, rest, false))
+            return RB_ENOMEM;
+        ps->text_target = &q->prompt;
+        return RB_OK;
+    }
     if (*rest && append_text(&q->prompt, rest, false))
         return RB_ENOMEM;
     ps->text_target = &q->prompt;
@@ -490,6 +609,9 @@ static enum rb_status do_question(struct parser *ps, char *rest)
 static enum rb_status do_answer(struct parser *ps, char *rest)
 {
     struct lesson_question *q = &ps->step->question;
+    if (q->kind == LESSON_Q_EXERCISE)
+        return fail(ps, ps->line, "an exercise question takes no answer line: the model "
+                    "grades it");
     if (q->kind != LESSON_Q_NUMBER)
         return fail(ps, ps->line, "answer belongs to a 'question number'");
     if (ps->have_question_answer)
@@ -554,6 +676,9 @@ static enum rb_status finish_step(struct parser *ps)
     if (!st->text)
         return fail(ps, st->line, "step '%s' has no text (indent it under the step line)",
                     st->title);
+    enum rb_status ks = check_feature_keys(ps, st);
+    if (ks)
+        return ks;
     struct lesson_question *q = &st->question;
     if (q->kind != LESSON_Q_NONE) {
         if (!q->prompt)
@@ -602,6 +727,11 @@ static enum rb_status new_step(struct parser *ps, char *rest)
         st->nadjust = prev->nadjust;
         memcpy(st->readouts, prev->readouts, sizeof st->readouts);
         st->nreadouts = prev->nreadouts;
+        st->live = prev->live;
+        st->has_live = prev->has_live;
+        memcpy(st->terms, prev->terms, sizeof st->terms);
+        st->nterms = prev->nterms;
+        st->measure = prev->measure;
     }
     l->nsteps++;
     st->line = ps->line;
@@ -614,6 +744,7 @@ static enum rb_status new_step(struct parser *ps, char *rest)
     ps->text_target = &st->text;
     ps->step_has_scene = false;
     ps->step_has_controls = false;
+    ps->step_has_terms = false;
     ps->have_question_answer = false;
     return RB_OK;
 }
@@ -664,13 +795,19 @@ static enum rb_status directive(struct parser *ps, char *line)
         return fail(ps, ps->line, "'%s' belongs inside a step", word);
     /* the step's text may follow its scene, adjust and readout lines */
     if (strcmp(word, "scene") == 0 || strcmp(word, "adjust") == 0 ||
-        strcmp(word, "readout") == 0) {
+        strcmp(word, "readout") == 0 || strcmp(word, "live") == 0 ||
+        strcmp(word, "terms") == 0 || strcmp(word, "measure") == 0) {
         if (ps->step->question.kind != LESSON_Q_NONE)
             return fail(ps, ps->line, "%s belongs before the step's question", word);
         ps->text_target = &ps->step->text;
-        return word[0] == 's' ? do_scene(ps, rest)
-               : word[0] == 'a' ? do_adjust(ps, rest)
-                                : do_readout(ps, rest);
+        switch (word[0]) {
+        case 's': return do_scene(ps, rest);
+        case 'a': return do_adjust(ps, rest);
+        case 'r': return do_readout(ps, rest);
+        case 'l': return do_live(ps, rest);
+        case 't': return do_terms(ps, rest);
+        default: return do_measure(ps, rest);
+        }
     }
     if (strcmp(word, "question") == 0)
         return do_question(ps, rest);
@@ -724,7 +861,7 @@ enum rb_status lesson_parse(const char *file, const char *text, struct lesson *o
     memset(out, 0, sizeof *out);
     struct parser ps = {.file = file, .err = err, .err_size = err_size, .l = out};
     enum rb_status st = RB_OK;
-    const char *p = text;
+    const char *p = text + (strncmp(text, "\xEF\xBB\xBF", 3) == 0 ? 3 : 0); /* skip a BOM */
     bool pending_blank = false;
     while (*p && st == RB_OK) {
         const char *e = strchr(p, '\n');
@@ -739,7 +876,7 @@ enum rb_status lesson_parse(const char *file, const char *text, struct lesson *o
         if (n && line[n - 1] == '\r')
             line[--n] = '\0';
         ps.line++;
-        p = e ? e + 1 : p + n;
+        p = e ? e + 1 : p + strlen(p); /* not n: a final "\r" was cut from n */
 
         bool blank = strspn(line, " \t") == n;
         if (blank) {

@@ -20,6 +20,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "live.h"
 #include "readout.h"
 #include "registry.h"
 #include "status.h"
@@ -28,6 +29,7 @@
 #define LESSON_MAX_READOUTS 4
 #define LESSON_MAX_CHOICES 6
 #define LESSON_MAX_STEPS 64 /* progress keeps one bit per step */
+#define LESSON_MAX_TERMS 2
 
 /* A parameter of the step's scene the learner may change. */
 struct lesson_adjust {
@@ -40,7 +42,9 @@ struct lesson_adjust {
 enum lesson_question_kind {
     LESSON_Q_NONE = 0,
     LESSON_Q_NUMBER, /* a number typed with an optional unit */
-    LESSON_Q_CHOICE  /* one of a few options */
+    LESSON_Q_CHOICE, /* one of a few options */
+    LESSON_Q_EXERCISE /* exercise 9.9.1: a ratio or a camber of one case, graded by the
+                         model (exercise_grade) for the scene's current cases */
 };
 
 struct lesson_question {
@@ -52,6 +56,8 @@ struct lesson_question {
     char *choices[LESSON_MAX_CHOICES];
     size_t nchoices;
     int correct;           /* index of the right choice */
+    int ex_case;           /* LESSON_Q_EXERCISE: case 0..2 */
+    bool ex_camber;        /* LESSON_Q_EXERCISE: the camber (deg), else the ratio */
     char *hint;            /* light markup or NULL */
     char *explain;         /* light markup, shown after answering */
     int line;
@@ -66,6 +72,11 @@ struct lesson_step {
     size_t nadjust;
     struct readout readouts[LESSON_MAX_READOUTS];
     size_t nreadouts;
+    struct live_spec live; /* a step steer run live in the scene pane (has_live) */
+    bool has_live;
+    enum live_terms terms[LESSON_MAX_TERMS]; /* live terms of equations (needs has_live) */
+    size_t nterms;
+    bool measure;          /* the ruler and protractor (measure.h) on this scene */
     struct lesson_question question;
     int line;
 };

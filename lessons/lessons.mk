@@ -9,13 +9,16 @@ LESSON_GEN_O  := $(BUILD)/gen/lessons_data.o
 
 $(LESSON_EMBED): lessons/tools/embed.c
 	@mkdir -p $(dir $@)
-	$(HOST_CC) -std=c11 -O2 -o $@ $<
+	@$(if $(V),,echo "  HOSTCC  $<")
+	$(Q)$(HOST_CC) -std=c11 -O2 -o $@ $<
 
 $(LESSON_GEN_C): $(LESSON_EMBED) $(LESSON_FILES) lessons/lessons.mk
 	@mkdir -p $(dir $@)
-	$(LESSON_EMBED) $@ $(LESSON_FILES)
+	@$(if $(V),,echo "  EMBED   $(words $(LESSON_FILES)) lessons")
+	$(Q)$(LESSON_EMBED) $@ $(LESSON_FILES)
 
 $(LESSON_GEN_O): $(LESSON_GEN_C)
-	$(CC) $(ALL_CFLAGS) -c $< -o $@
+	@$(if $(V),,echo "  CC      $<")
+	$(Q)$(CC) $(ALL_CFLAGS) -c $< -o $@
 
 GEN_LESSONS_OBJ += $(LESSON_GEN_O)

@@ -9,6 +9,7 @@
 
 static const char *const names[READOUT_KIND_COUNT] = {
     "angles", "matrix", "elemental", "nodes", "pair", "pqr", "pqr-dot", "axes",
+    "axle",   "jacking", "vip",
 };
 
 static const char *const keys_angles[] = {"psi", "theta", "phi", NULL};
@@ -18,6 +19,9 @@ static const char *const keys_pqr_dot[] = {"theta",    "phi",        "psi_dot", 
                                            "phi_dot",  "psi_ddot",   "theta_ddot",
                                            "phi_ddot", NULL};
 static const char *const keys_axes[] = {"theta", "phi", NULL};
+static const char *const keys_axle[] = {"phi", "layout", "about", NULL};
+static const char *const keys_jacking[] = {"phi", "layout", "lift", NULL};
+static const char *const keys_vip[] = {"phi", "front", "rear", NULL};
 
 enum rb_status readout_parse(const char *name, const char *arg, struct readout *out, char *why,
                              size_t why_size)
@@ -44,7 +48,8 @@ enum rb_status readout_parse(const char *name, const char *arg, struct readout *
         return RB_OK;
     }
     snprintf(why, why_size,
-             "unknown readout '%s' (angles, matrix, elemental, nodes, pair, pqr, pqr-dot, axes)",
+             "unknown readout '%s' (angles, matrix, elemental, nodes, pair, pqr, pqr-dot, axes, "
+             "axle, jacking, vip)",
              name);
     return RB_EINVAL;
 }
@@ -61,6 +66,9 @@ const char *const *readout_keys(enum readout_kind kind)
     case READOUT_PQR: return keys_pqr;
     case READOUT_PQR_DOT: return keys_pqr_dot;
     case READOUT_AXES: return keys_axes;
+    case READOUT_AXLE: return keys_axle;
+    case READOUT_JACKING: return keys_jacking;
+    case READOUT_VIP: return keys_vip;
     default: return keys_angles;
     }
 }
@@ -325,6 +333,200 @@ double readout_pair_values(double a_deg, double b_deg, struct mat3 *out_a, struc
     return d;
 }
 
+/* --- the kinematic readouts of lessons 4-6 ------------------------------------------ */
+
+/* Scene layout numbers 1, 2, 3 in the order of Fig. 9.5; figures/lesson_scenes.c
+ * numbers its "layout", "front" and "rear" parameters the same way. */
+static enum susp_layout layout_of(int layout)
+{
+    return layout == 1 ? SUSP_SWING_ARM : layout == 3 ? SUSP_DOUBLE_WISHBONE : SUSP_MACPHERSON;
+}
+
+static const char *layout_title(int layout)
+{
+    return layout == 1 ? "Swing arm" : layout == 3 ? "Double wishbone" : "MacPherson strut";
+}
+
+static enum axle_about about_of(int about)
+{
+    return about < 0 ? AXLE_ABOUT_B : about > 0 ? AXLE_ABOUT_T : AXLE_ABOUT_M;
+}
+
+/* The fixed point c of the planar motion road = o + Rot(phi) body: (I - Rot) c = o.
+ * false when phi is 0 (no rotation: no finite centre). */
+static bool motion_centre(double phi, struct point2 o, struct point2 *c)
+{
+    double cs = cos(phi), sn = sin(phi), det = 2.0 * (1.0 - cs);
+    if (!(fabs(phi) > 1e-9) || !(det > 0))
+        return false;
+    c->y = ((1.0 - cs) * o.y - sn * o.z) / det;
+    c->z = (sn * o.y + (1.0 - cs) * o.z) / det;
+    return true;
+}
+
+enum rb_status readout_axle_values(int layout, double phi_deg, int about, double lift_m,
+                                   struct readout_axle *out)
+{
+    memset(out, 0, sizeof *out);
+    struct vehicle veh;
+    vehicle_default(&veh);
+    vehicle_default_axle(&veh.front, layout_of(layout), &out->axle);
+    struct axle_first_order fo;
+    enum rb_status st = axle_first_order(&out->axle, &fo);
+    struct point2 R;
+    if (!st)
+        st = axle_about_point(&out->axle, about_of(about), 0, (struct point2){0, 0}, &R);
+    double phi = phi_deg * DEG;
+    struct axle_pose p;
+    struct axle_pose_in in = {.phi = phi, .about = about_of(about), .heave = lift_m};
+    if (!st)
+        st = axle_pose(&out->axle, &in, &p);
+    out->status = st;
+    if (st)
+        return st;
+    out->q = fo.q;
+    out->camber_gain = fo.camber_gain;
+    out->about_z = R.z;
+    out->track = p.track;
+    out->track0 = out->axle.t;
+    out->offset = p.patch_mid_offset;
+    out->offset_first = (R.z - fo.q) * phi;
+    for (int j = 0; j < 2; j++)
+        out->camber[j] = p.wheel[j].camber;
+    out->centre_at_infinity = !motion_centre(phi, p.body_origin, &out->centre);
+    if (!out->centre_at_infinity)
+        out->centre_first = (struct point2){-lift_m / phi, R.z};
+    return RB_OK;
+}
+
+enum rb_status readout_vip_values(int front_layout, int rear_layout, double phi_deg,
+                                  struct readout_vip *out)
+{
+    memset(out, 0, sizeof *out);
+    struct vehicle veh;
+    vehicle_default(&veh);
+    vehicle_default_axle(&veh.front, layout_of(front_layout), &veh.front);
+    vehicle_default_axle(&veh.rear, layout_of(rear_layout), &veh.rear);
+    enum rb_status st = vip_compute(&veh, &out->vip);
+    double phi = phi_deg * DEG;
+    struct axle_pose_in in = {.phi = phi, .about = AXLE_ABOUT_HEIGHT,
+                              .about_height = out->vip.d};
+    struct axle_pose p[2];
+    if (!st)
+        st = axle_pose(&veh.front, &in, &p[0]);
+    if (!st)
+        st = axle_pose(&veh.rear, &in, &p[1]);
+    out->status = st;
+    if (st)
+        return st;
+    double q[2] = {out->vip.q1, out->vip.q2};
+    for (int i = 0; i < 2; i++) {
+        out->mid[i] = p[i].patch_mid_offset; /* both poses keep M at the same place */
+        out->mid_first[i] = (out->vip.d - q[i]) * phi;
+    }
+    out->slide = out->mid[0] - out->mid[1];
+    out->slide_first = (q[1] - q[0]) * phi;
+    return RB_OK;
+}
+
+static int iget(const struct fig_def *def, const double *values, const char *key)
+{
+    return (int)lround(get(def, values, key));
+}
+
+static void pose_failed(struct readout_text *t, enum rb_status st)
+{
+    add(t, "No pose: %s.", rb_strerror(st));
+    add(t, "Bring the roll or the lift back a little.");
+}
+
+static void fmt_axle(const struct fig_def *def, const double *v, bool u, const struct sym *s,
+                     struct readout_text *t)
+{
+    int layout = iget(def, v, "layout"), about = iget(def, v, "about");
+    double phi = get(def, v, "phi");
+    struct readout_axle r;
+    static const char *const pt[3] = {"B", "M", "T"};
+    const char *sub = u ? "ᵢ" : "_i";
+    const char *where = about > 0 ? " (0.35 m above M" : about < 0 ? " (0.30 m below M" : "";
+    add(t, "%s, %s = %.0f%s about %s%s%s%s%s", layout_title(layout), s->phi, tidy(phi, 0.05),
+        s->deg, pt[about < 0 ? 0 : about > 0 ? 2 : 1], sub, where, about ? sub : "",
+        about ? ")" : "");
+    if (readout_axle_values(layout, phi, about, 0.0, &r) != RB_OK) {
+        pose_failed(t, r.status);
+        return;
+    }
+    add(t, "q (height of M%s) %.1f mm   track %.4f m (%.4f m at rest)", sub, r.q * 1000,
+        r.track, r.track0);
+    add(t, "patch mid-point offset %.2f mm exact, %.2f mm first order (z_R %s q)%s",
+        tidy(r.offset * 1000, 0.005), tidy(r.offset_first * 1000, 0.005), s->minus, s->phi);
+    char l[32], rr[32];
+    snprintf(l, sizeof l, "%+.2f%s", tidy(r.camber[0] / DEG, 0.005), s->deg);
+    snprintf(rr, sizeof rr, "%+.2f%s", tidy(r.camber[1] / DEG, 0.005), s->deg);
+    add(t, "camber to road: left wheel %s, right wheel %s", l, rr);
+}
+
+static void fmt_jacking(const struct fig_def *def, const double *v, bool u, const struct sym *s,
+                        struct readout_text *t)
+{
+    int layout = iget(def, v, "layout"), about = iget(def, v, "about");
+    double phi = get(def, v, "phi"), lift = get(def, v, "lift") / 1000.0;
+    static const char *const pt[3] = {"B", "M", "T"};
+    const char *sub = u ? "ᵢ" : "_i", *p = pt[about < 0 ? 0 : about > 0 ? 2 : 1];
+    add(t, "Roll %s = %.0f%s about %s%s, then lift z = %.0f mm", s->phi, tidy(phi, 0.05), s->deg,
+        p, sub, tidy(lift * 1000, 0.05));
+    struct readout_axle r;
+    if (readout_axle_values(layout, phi, about, lift, &r) != RB_OK) {
+        pose_failed(t, r.status);
+        return;
+    }
+    if (r.centre_at_infinity) {
+        if (fabs(lift) > 0)
+            add(t, "No roll, only a lift: no centre (it is at infinity).");
+        else
+            add(t, "No motion at all: every point stays where it is.");
+        return;
+    }
+    char lab[96], line[160];
+    add(t, "%26s%s", "", "lateral y    height z");
+    if (about)
+        snprintf(lab, sizeof lab, "first order (%sz/%s, z_R)", s->minus, s->phi);
+    else
+        snprintf(lab, sizeof lab, "Q_z = (%sz/%s, q)", s->minus, s->phi);
+    line[0] = '\0';
+    pad_cat(line, sizeof line, lab, 26);
+    add(t, "%s%8.1f mm %8.1f mm", line, tidy(r.centre_first.y * 1000, 0.05),
+        r.centre_first.z * 1000);
+    add(t, "%-26s%8.1f mm %8.1f mm", "exact centre of the motion", tidy(r.centre.y * 1000, 0.05),
+        r.centre.z * 1000);
+    add(t, "the two are %.1f mm apart", hypot(r.centre.y - r.centre_first.y,
+                                              r.centre.z - r.centre_first.z) * 1000);
+}
+
+static void fmt_vip(const struct fig_def *def, const double *v, bool u, const struct sym *s,
+                    struct readout_text *t)
+{
+    int fl = iget(def, v, "front"), rl = iget(def, v, "rear");
+    double phi = get(def, v, "phi");
+    struct readout_vip r;
+    if (readout_vip_values(fl, rl, phi, &r) != RB_OK) {
+        add(t, "Front %s, rear %s", layout_title(fl), layout_title(rl));
+        pose_failed(t, r.status);
+        return;
+    }
+    const char *s1 = s->sub[1], *s2 = s->sub[2];
+    add(t, "q%s %.1f mm (front)   q%s %.1f mm (rear)   l = a%s + a%s = %.2f m", s1,
+        r.vip.q1 * 1000, s2, r.vip.q2 * 1000, s1, s2, r.vip.l);
+    add(t, "d = (q%s a%s + q%s a%s)/l  %6.1f mm    H = h %s d  %6.1f mm", s1, s2, s2, s1,
+        r.vip.d * 1000, s->minus, r.vip.H * 1000);
+    add(t, "at %s = %.0f%s, track middles from M: front %+.1f mm, rear %+.1f mm", s->phi,
+        tidy(phi, 0.05), s->deg, tidy(r.mid[0] * 1000, 0.05), tidy(r.mid[1] * 1000, 0.05));
+    add(t, "slide front %s rear  %+.1f mm exact   %+.1f mm first order (q%s %s q%s)%s",
+        s->minus, tidy(r.slide * 1000, 0.05), tidy(r.slide_first * 1000, 0.05), s2, s->minus,
+        s1, s->phi);
+    (void)u;
+}
+
 void readout_format(const struct readout *ro, const struct fig_def *def, const double *values,
                     bool unicode, struct readout_text *out)
 {
@@ -356,6 +558,9 @@ void readout_format(const struct readout *ro, const struct fig_def *def, const d
     case READOUT_PQR: fmt_pqr(def, values, &s, out); break;
     case READOUT_PQR_DOT: fmt_pqr_dot(def, values, &s, out); break;
     case READOUT_AXES: fmt_axes(def, values, &s, out); break;
+    case READOUT_AXLE: fmt_axle(def, values, unicode, &s, out); break;
+    case READOUT_JACKING: fmt_jacking(def, values, unicode, &s, out); break;
+    case READOUT_VIP: fmt_vip(def, values, unicode, &s, out); break;
     default: break;
     }
 }

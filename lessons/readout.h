@@ -14,6 +14,19 @@
  *   pqr        theta phi psi_dot theta_dot phi_dot        eq. (9.9) against (9.10), (9.12)
  *   pqr-dot    theta phi + rates + psi_ddot theta_ddot phi_ddot   exact against (9.16)
  *   axes       theta phi                      (9.13) against (9.14)
+ *   axle       phi layout about               one axle rolled (Section 9.5.1, Figs 9.4-9.6):
+ *                                             q, track, patch mid-point offset exact against
+ *                                             (z_R - q) phi, camber of each wheel to the road
+ *   jacking    phi layout lift (about)        roll plus lift (Fig. 9.7): Q_z = (-z/phi, q)
+ *                                             against the fixed point of the exact motion
+ *   vip        phi front rear                 both axles (Section 9.5.2, Figs 9.8, 9.9): q1, q2,
+ *                                             d = (q1 a2 + q2 a1)/l, H, the tracks' slide
+ *
+ * The kinematic readouts (axle, jacking, vip) work on the built-in car
+ * (vehicle_default) with the layouts the lesson scenes "axle-roll" and
+ * "vip-roll" use: layout 1 = swing arm, 2 = MacPherson strut, 3 = double
+ * wishbone (the order of Fig. 9.5); about -1 = B_i, 0 = M_i, 1 = T_i
+ * (AXLE_B_BELOW_M below and AXLE_T_ABOVE_M above M_i); lift in mm.
  *
  * The text is plain (UTF-8 when `unicode`, else ASCII), a few lines of at most
  * 72 columns; nothing here prints or keeps state.
@@ -24,9 +37,11 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "axle.h"
 #include "registry.h"
 #include "rotation.h"
 #include "status.h"
+#include "vip.h"
 
 #define READOUT_MAX_LINES 8
 
@@ -39,6 +54,9 @@ enum readout_kind {
     READOUT_PQR,
     READOUT_PQR_DOT,
     READOUT_AXES,
+    READOUT_AXLE,
+    READOUT_JACKING,
+    READOUT_VIP,
     READOUT_KIND_COUNT
 };
 
@@ -81,5 +99,41 @@ void readout_pqr_values(double theta_deg, double phi_deg, const double rates_deg
 /* Fig. 9.2 experiment: out_a = +a about i then b about fixed j; out_b the reverse
  * order.  Returns the largest absolute entry of out_a - out_b. */
 double readout_pair_values(double a_deg, double b_deg, struct mat3 *out_a, struct mat3 *out_b);
+
+/* Lessons 4 and 5: the front axle of the built-in car replaced by the default
+ * axle of `layout` (1 swing arm, 2 MacPherson, 3 double wishbone), rolled by
+ * phi_deg about B_i, M_i or T_i (about -1, 0, 1) and lifted by lift_m. */
+struct readout_axle {
+    enum rb_status status;   /* of the exact pose (the numbers below are 0 unless RB_OK) */
+    struct axle_params axle; /* the axle used */
+    double q;                /* no-roll centre height at rest, m */
+    double camber_gain;      /* 1 - q/b (eq. 9.52), a rotation about +x per unit roll */
+    double about_z;          /* height of the point rolled about (body frame), m */
+    double track, track0;    /* exact track now and at rest, m */
+    double offset;           /* exact patch mid-point offset from the point, m, + left */
+    double offset_first;     /* first order (z_R - q) phi, m */
+    double camber[2];        /* exact camber to the road, rad, top outward, left and right */
+    /* The fixed point of the body's rigid displacement (road = o + Rot(phi) body):
+     * exact, from the solved pose, and to first order (-z/phi, z_R), which is the
+     * chapter's Q_z = (-z/phi, q) when rolling about M_i. */
+    bool centre_at_infinity; /* phi = 0 with a lift: a pure translation */
+    struct point2 centre, centre_first;
+};
+enum rb_status readout_axle_values(int layout, double phi_deg, int about, double lift_m,
+                                   struct readout_axle *out);
+
+/* Lesson 6: the built-in car with default axles of front_layout and rear_layout,
+ * the body rolled by phi_deg about the vehicle invariant point M (height d). */
+struct readout_vip {
+    enum rb_status status;
+    struct vip vip;          /* q1, q2, l, d, H, points (model/vip.h) */
+    double mid[2];           /* exact: middle of the front [0] and rear [1] contacts minus
+                              * the lateral position of M, m, + left */
+    double mid_first[2];     /* first order (d - q_i) phi, m */
+    double slide;            /* exact mid[0] - mid[1]: how far the tracks slid apart, m */
+    double slide_first;      /* first order (q2 - q1) phi, m */
+};
+enum rb_status readout_vip_values(int front_layout, int rear_layout, double phi_deg,
+                                  struct readout_vip *out);
 
 #endif

@@ -33,18 +33,34 @@ static struct axle_params blank_axle(enum susp_layout layout, double t, double r
 }
 
 /* The hardpoints were chosen so that the ratios round to the book's values while
- * the linkages stay plausible: a lowered MacPherson strut whose lower arm rises
- * outboard (C far outboard, Q below the road), a swing axle pivoted 0.255 m off the
- * centre line, and a short-long-arm double wishbone with strongly converging arms. */
+ * the linkages stay plausible: a lowered MacPherson strut whose long lower arm rises
+ * outboard (C about 4.9 m outboard of the contact, Q below the road), a swing axle
+ * pivoted 0.255 m off the centre line, and a short-long-arm double wishbone with
+ * strongly converging arms.
+ *
+ * Case 1 is a MacPherson strut because -1.14 needs C about t/0.28 = 4.9 m outboard
+ * (q/b = t/(2L) = -0.14): a swing arm cannot put its pivot there, and with the strut
+ * here the other two ratios (C inboard of P, short of the centre line) suit the swing
+ * arm and the double wishbone, so each layout appears once.  Its exact wheels cannot
+ * be made as close to (9.52) as the others': C lies where two nearly parallel lines
+ * meet, and the lower arm swings its line about 8 deg per 6 deg of roll while the
+ * strut's perpendicular barely turns, so C runs along the latter and 1/L changes
+ * with wheel travel s.  A search over plausible struts (track 1.30 to
+ * 1.56 m, lower arm up to 0.52 m, top mount up to 0.90 m high, strut leaning 0 to 20
+ * deg) found no geometry with both wheels within 0.4 deg of (9.52) at 6 deg: the best
+ * were 0.45 to 0.5 deg off, roughly, as d(1/L)/ds goes as 1/(arm length x height of
+ * the top mount above the arm line).  This one, with a long arm and a tall, nearly upright strut,
+ * puts the left wheel 0.43 deg and the right 0.52 deg from (9.52) (the old one was
+ * 0.66 and 0.87 deg off), which a careful protractor reading does show. */
 void exercise_book(struct exercise_set *out)
 {
     struct exercise_set s = {.book = true, .seed = 0};
 
-    s.axle[0] = blank_axle(SUSP_MACPHERSON, 1.40, 0.30);
-    s.axle[0].lower_inner = pt(0.220, 0.128);
-    s.axle[0].lower_outer = pt(0.660, 0.220);
-    s.axle[0].strut_top = pt(0.570, 0.780);
-    s.axle[0].strut_lower = pt(0.610, 0.360);
+    s.axle[0] = blank_axle(SUSP_MACPHERSON, 1.36, 0.30);
+    s.axle[0].lower_inner = pt(0.150, 0.077);
+    s.axle[0].lower_outer = pt(0.665, 0.170);
+    s.axle[0].strut_top = pt(0.520, 0.900);
+    s.axle[0].strut_lower = pt(0.535, 0.400);
 
     s.axle[1] = blank_axle(SUSP_SWING_ARM, 1.36, 0.30);
     s.axle[1].pivot = pt(0.255, 0.300);
@@ -330,29 +346,56 @@ static void grade_camber(const struct exercise_set *set, int i, double phi,
     }
     if (hit > 0) {
         g->camber_verdict = EXERCISE_CORRECT;
-        snprintf(why, n, "%+.2f\xc2\xb0 is the turn of the %s wheel of the exact linkage, what "
-                 "a protractor shows (its camber %+.2f\xc2\xb0, top outward positive); (9.52) "
-                 "gives %+.2f\xc2\xb0 to first order", v, hit == 1 ? "left" : "right",
-                 hit == 1 ? -targets[hit] : targets[hit], e);
+        if (hit == 2)
+            snprintf(why, n, "%+.2f\xc2\xb0 is the camber of the right wheel of the exact "
+                     "linkage, top outward positive, what a protractor shows; it is the "
+                     "rotation about the forward axis that (9.52) approximates, %+.2f\xc2\xb0 "
+                     "to first order", v, e);
+        else
+            snprintf(why, n, "%+.2f\xc2\xb0 is the rotation about the forward axis of the left "
+                     "wheel of the exact linkage, what a protractor shows (that wheel's camber, "
+                     "top outward positive, is %+.2f\xc2\xb0); (9.52) gives %+.2f\xc2\xb0 to "
+                     "first order", v, -ex_l, e);
         return;
     }
     if (flipped >= 0 && fabs(e) > tol) {
         g->camber_verdict = EXERCISE_SIGN;
+        /* the left wheel's camber, top outward positive: -Delta gamma to first order */
+        double left_fo = -e, left_ex = -ex_l;
         bool book_value = set->book && fabs(phi_d - EXERCISE_PHI_DEG) < 1e-9 &&
                           fabs(v - exercise_book_camber_deg[i]) <= tol;
-        if (book_value)
-            snprintf(why, n, "%+.1f\xc2\xb0 is the book's printed value, right in magnitude but "
-                     "not in sign: with \xcf\x86 = +6\xc2\xb0 (left side up) (9.52) gives "
-                     "%+.2f\xc2\xb0 (%s); the book's three signs are all flipped, which is "
-                     "what \xcf\x86 = \xe2\x88\x92" "6\xc2\xb0 gives, and as case 1 tilts with "
-                     "the body and cases 2 and 3 against it, no camber convention makes the "
-                     "printed signs right for \xcf\x86 = +6\xc2\xb0", v, e, tilt);
-        else
-            snprintf(why, n, "right magnitude, opposite sign: rollab's \xce\x94\xce\xb3 is the "
-                     "rotation of both wheels about the forward axis, positive like \xcf\x86 (left "
-                     "side up), so here it is %+.2f\xc2\xb0 (%s); top outward positive, that is "
-                     "the right wheel's camber and the left wheel's is %+.2f\xc2\xb0",
-                     e, tilt, -e);
+        if (book_value) {
+            char lead[128];
+            double book = exercise_book_camber_deg[i];
+            if (fabs(v - book) < 0.005)
+                snprintf(lead, sizeof lead, "%+.1f\xc2\xb0 is the book's printed value", book);
+            else if (fabs(v - left_ex) <= tol)
+                snprintf(lead, sizeof lead, "%+.2f\xc2\xb0 matches the left wheel's exact camber "
+                         "(%+.2f\xc2\xb0) and the book's printed %+.1f\xc2\xb0", v, left_ex, book);
+            else
+                snprintf(lead, sizeof lead, "%+.2f\xc2\xb0 is within tolerance of the book's "
+                         "printed %+.1f\xc2\xb0", v, book);
+            snprintf(why, n, "%s: right magnitude, opposite sign convention; the book "
+                     "prints the left (rising-side) wheel's camber, top outward positive, "
+                     "\xe2\x88\x92\xce\x94\xce\xb3 = ((q \xe2\x88\x92 b)/b) \xcf\x86 = "
+                     "%+.2f\xc2\xb0, i.e. (9.52) with \xcf\x86 = \xe2\x88\x92" "6\xc2\xb0; "
+                     "the answer asked for is \xce\x94\xce\xb3, the rotation of both wheels "
+                     "about the forward axis, positive like \xcf\x86: the right (falling-side) "
+                     "wheel's camber, %+.2f\xc2\xb0", lead, left_fo, e);
+        } else if (flipped <= 1) {
+            snprintf(why, n, "%+.2f\xc2\xb0 is (within tolerance) the left wheel's camber, "
+                     "top outward positive (exact %+.2f\xc2\xb0, first order \xe2\x88\x92\xce\x94\xce\xb3 = "
+                     "%+.2f\xc2\xb0): right magnitude, opposite sign; (9.52) measures the "
+                     "rotation of the wheels about the forward axis, positive like \xcf\x86, "
+                     "which is the right wheel's camber: \xce\x94\xce\xb3 = %+.2f\xc2\xb0 here "
+                     "(exact right wheel %+.2f\xc2\xb0)", v, left_ex, left_fo, e, ex_r);
+        } else {
+            snprintf(why, n, "right magnitude, opposite sign: %+.2f\xc2\xb0 is the right "
+                     "wheel's camber with its sign flipped; \xce\x94\xce\xb3 of (9.52) is the "
+                     "rotation of both wheels about the forward axis, positive like \xcf\x86 "
+                     "(left side up), which is the right wheel's camber, top outward positive: "
+                     "%+.2f\xc2\xb0 here (exact %+.2f\xc2\xb0; %s)", v, e, ex_r, tilt);
+        }
         return;
     }
     /* radians typed as degrees, or degrees marked as radians */
@@ -383,7 +426,8 @@ static void grade_camber(const struct exercise_set *set, int i, double phi,
     else
         snprintf(why, n, "expected %+.2f\xc2\xb0 \xc2\xb1%.1f\xc2\xb0 (\xce\x94\xce\xb3 = "
                  "\xe2\x88\x92((q \xe2\x88\x92 b)/b) \xcf\x86 with (q \xe2\x88\x92 b)/b = %+.2f) "
-                 "or an exact wheel turned the same way (left %+.2f\xc2\xb0, right %+.2f\xc2\xb0); "
+                 "or an exact wheel's turn about the forward axis (left %+.2f\xc2\xb0, right "
+                 "%+.2f\xc2\xb0); "
                  "%+.2f\xc2\xb0 is off by %.2f\xc2\xb0", e, tol, s->ratio, ex_l, ex_r, v,
                  fabs(v - e));
 }

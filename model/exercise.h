@@ -8,22 +8,33 @@
  *                  instantaneous centre C of the left wheel's carrier;
  *   camber         Delta gamma = -ratio * phi (eq. 9.52): the rotation of BOTH wheels
  *                  about +x relative to the road, the same sign as phi when the wheels
- *                  tilt with the body;
+ *                  tilt with the body.  This is the answer the exercise asks for, and
+ *                  it equals the camber of the RIGHT wheel (the falling side when
+ *                  phi > 0), top outward positive; the left wheel's is -Delta gamma;
  *   camber_exact_* the camber to the road of each wheel of the exact linkage rolled by
  *                  phi about the track invariant point M_i, top outward positive (what
  *                  a protractor on the drawing shows): about -Delta gamma on the left
- *                  wheel and +Delta gamma on the right, a few tenths of a degree apart
- *                  at 6 degrees.
+ *                  wheel and +Delta gamma on the right, some tenths of a degree apart
+ *                  at 6 degrees (about half a degree for the book's case 1, see
+ *                  exercise.c).
  * Every case has zero static camber, so the protractor reads the change directly.
+ * Words: -1 < ratio < 0 tilts the wheels with the body by less than phi, ratio < -1 by
+ * more than phi, ratio > 0 against the body.
  *
  * Answers are typed in degrees (a "rad" suffix is honoured); the ratio is a pure
  * number ("%" is honoured).  Tolerances: EXERCISE_TOL_RATIO on the ratio,
- * EXERCISE_TOL_CAMBER_DEG on the camber, against (9.52) or either exact wheel.
+ * EXERCISE_TOL_CAMBER_DEG on the camber.  A camber answer is correct within tolerance
+ * of (9.52), of the exact right wheel's camber or of the exact left wheel's rotation
+ * about +x (minus its camber).  It gets EXERCISE_SIGN when it matches one of those
+ * with the sign flipped, in particular the left wheel's camber, top outward positive
+ * (the reason says so).
  *
- * The book's printed solution (-6.8, 3.6, 2.1 deg at phi = 6 deg) has the signs of
- * phi = -6 deg: every one is flipped against (9.52) in this convention, and the
- * relative signs are physical, so no camber convention reconciles them with
- * phi = +6 deg.  The verdict on them is EXERCISE_SIGN with that explanation.
+ * The book's printed solution (-6.8, 3.6, 2.1 deg at phi = 6 deg) is the camber of
+ * the LEFT wheel (the rising side), top outward positive: -Delta gamma = ratio * phi =
+ * -6.84, +3.60, +2.16 deg, to the book's rounding; equally, (9.52) evaluated with
+ * phi = -6 deg.  So its signs follow one consistent convention, the opposite of the
+ * one asked for.  The verdict on them is EXERCISE_SIGN ("right magnitude, opposite
+ * sign convention") with that explanation, quoting the book's value.
  *
  * No function here prints or allocates; the reasons are sentences written into the
  * caller's buffer (UTF-8: degree sign, phi, Delta).
@@ -58,7 +69,7 @@ struct exercise_set {
 };
 
 /* The three cases of Fig. 9.10: MacPherson strut (ratio -1.14), swing arm (0.60),
- * double wishbone (0.36). */
+ * double wishbone (0.36); the hardpoints and why are in exercise.c. */
 void exercise_book(struct exercise_set *out);
 
 /* Three new plausible cases, one per layout in an order the seed shuffles,

@@ -238,6 +238,9 @@ enum rb_status maneuver_parse_csv(const char *text, struct maneuver *out, size_t
         st = RB_ENOMEM;
         goto fail;
     }
+    /* a UTF-8 byte order mark (a Windows editor's) is not part of the first row */
+    if (strncmp(text, "\xEF\xBB\xBF", 3) == 0)
+        text += 3;
     for (const char *p = text; *p;) {
         const char *e = strchr(p, '\n');
         size_t len = e ? (size_t)(e - p) : strlen(p);

@@ -3,7 +3,8 @@
  * every kind of bad input.
  *
  * Expected numbers: the book's ratios (-1.14, 0.6, 0.36) and (9.52) written out,
- * Delta gamma = -ratio * 6 deg = 6.84, -3.6, -2.16 deg. */
+ * Delta gamma = -ratio * 6 deg = 6.84, -3.6, -2.16 deg (the right wheel's camber, top
+ * outward positive); the left wheel's is the opposite, which is what the book prints. */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -57,6 +58,21 @@ static void test_no_answers(void **state)
     assert_non_null(strstr(r.out, "+0.36"));
     assert_non_null(strstr(r.out, "exact linkage"));
     assert_non_null(strstr(r.out, "book's solution prints"));
+    /* what is asked for, and what the book printed, in plain words */
+    assert_non_null(strstr(r.out, "RIGHT wheel's camber, top outward positive"));
+    assert_non_null(strstr(r.out, "LEFT wheel (the side that rises)"));
+    assert_null(strstr(r.out, "no camber convention"));
+    run_free(&r);
+
+    /* nothing answered: exit 0, but not "all correct" */
+    run_rollabv(&r, "check", "9.9.1", "--json", NULL);
+    assert_int_equal(r.status, 0);
+    assert_non_null(strstr(r.out, "\"answered\": 0"));
+    assert_non_null(strstr(r.out, "\"all_correct\": false"));
+    run_free(&r);
+    run_rollabv(&r, "check", "9.9.1", "--seed", "5", "--json", NULL);
+    assert_int_equal(r.status, 0);
+    assert_non_null(strstr(r.out, "\"all_correct\": false"));
     run_free(&r);
 }
 
@@ -101,8 +117,33 @@ static void test_book_printed(void **state)
         assert_string_equal(v, "sign");
         case_string(r.out, i, "reason", why, sizeof why);
         assert_non_null(strstr(why, "book's printed value"));
+        assert_non_null(strstr(why, "left (rising-side) wheel's camber"));
         assert_non_null(strstr(why, "\xe2\x88\x92" "6\xc2\xb0"));
+        assert_null(strstr(why, "no camber convention"));
     }
+    run_free(&r);
+
+    /* the left wheel's exact cambers, as the checker prints them, get "sign" with a
+     * reason that agrees with the printout: they are the left wheel's camber */
+    run_rollabv(&r, "check", "9.9.1", "--json", NULL);
+    char typed[128];
+    double cl[3];
+    for (int i = 0; i < 3; i++)
+        cl[i] = case_number(r.out, i + 1, "camber_exact_left") / DEG;
+    snprintf(typed, sizeof typed, "%.2f,%.2f,%.2f", cl[0], cl[1], cl[2]);
+    run_free(&r);
+    run_rollabv(&r, "check", "9.9.1", "--camber", typed, "--json", NULL);
+    assert_int_equal(r.status, 1);
+    for (int i = 1; i <= 3; i++) {
+        case_string(r.out, i, "verdict", v, sizeof v);
+        assert_string_equal(v, "sign");
+        case_string(r.out, i, "reason", why, sizeof why);
+        assert_non_null(strstr(why, "left wheel's"));
+        assert_non_null(strstr(why, "right"));
+    }
+    /* case 2's reason quotes the book's 3.6, not the answer */
+    case_string(r.out, 2, "reason", why, sizeof why);
+    assert_non_null(strstr(why, "book's printed +3.6\xc2\xb0"));
     run_free(&r);
 
     /* ... which are right for a roll of -6 deg */
@@ -170,6 +211,9 @@ static void test_help(void **state)
     assert_non_null(strstr(r.out, "\"camber_exact_left\""));
     assert_non_null(strstr(r.out, "\"all_correct\""));
     assert_non_null(strstr(r.out, "--seed"));
+    assert_non_null(strstr(r.out, "RIGHT wheel"));
+    assert_non_null(strstr(r.out, "left (rising-side) wheel's camber"));
+    assert_non_null(strstr(r.out, "no answer was"));
     run_free(&r);
     run_rollabv(&r, "--help", NULL);
     assert_non_null(strstr(r.out, "check"));

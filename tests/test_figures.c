@@ -8,12 +8,15 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <cmocka.h>
 
 #include "axle.h"
+#include "exercise.h"
+#include "exercise_scene.h"
 #include "fig_common.h"
 #include "harness.h"
 #include "png_meta.h"
@@ -218,8 +221,7 @@ static void test_margins(void **state)
     (void)state;
     for (size_t i = 0; i < fig_count(); i++) {
         const struct fig_def *d = fig_at(i);
-        /* 9.10 is laid out by figures/exercise_scene.c with its own page */
-        if (!d->batch || strcmp(d->id, "9.10") == 0)
+        if (!d->batch)
             continue;
         struct scene sc;
         build(d->id, NULL, &sc);
@@ -411,6 +413,103 @@ static void test_9_2_end_poses(void **state)
     scene_free(&sc);
 }
 
+/* Fig. 9.10 and the practice drawings: one scale for the three panels; q and b
+ * drawn at that scale (their dimension lines are q and b of exercise_solve, which
+ * does not draw); C where exercise_solve puts it, through a break when it is far out
+ * (book case 1: the MacPherson strut's C some 5 m outboard). */
+static void check_exercise_scene(const struct exercise_set *set, double phi, bool book)
+{
+    struct exercise_scene_panel pn[EXERCISE_CASES];
+    assert_int_equal(exercise_scene_panels(set, phi, pn), RB_OK);
+    struct scene sc;
+    scene_init(&sc, 0, 0);
+    assert_int_equal(exercise_scene_build(set, phi, false, &sc), RB_OK);
+    const double s = pn[0].mm_per_m;
+    static const double office[] = {5, 8, 10, 12.5, 15, 20, 25, 30, 40, 50, 60, 75, 100, 150, 200};
+    bool is_office = false;
+    for (size_t k = 0; k < sizeof office / sizeof office[0]; k++)
+        is_office |= fabs(1000 / s - office[k]) < 1e-9;
+    assert_true(is_office);
+    int nq = 0, nb = 0, nc = 0;
+    struct exercise_solution sol[EXERCISE_CASES];
+    for (int i = 0; i < EXERCISE_CASES; i++) {
+        assert_true(pn[i].mm_per_m == s);
+        assert_true(pn[i].top > pn[i].bottom && pn[i].bottom >= 0 && pn[i].top <= sc.height_mm);
+        if (i)
+            assert_true(pn[i].top < pn[i - 1].bottom);
+        assert_int_equal(exercise_solve(&set->axle[i], phi, &sol[i]), RB_OK);
+    }
+    for (size_t k = 0; k < sc.nitems; k++) {
+        const struct scene_item *it = &sc.items[k];
+        const struct vec2 *p = scene_item_pts(&sc, it);
+        if (!it->text)
+            continue;
+        int panel = -1;
+        struct point2 road;
+        if (it->kind == SCENE_DIMENSION && (strcmp(it->text, "<i>q</i>") == 0 ||
+                                            strcmp(it->text, "<i>b</i>") == 0)) {
+            bool is_q = it->text[3] == 'q';
+            assert_true(exercise_scene_page_to_road(pn, p[1], &panel, NULL));
+            double len = hypot(p[1].x - p[0].x, p[1].y - p[0].y) / s;
+            double want = fabs(is_q ? sol[panel].q : sol[panel].b); /* C may lie below */
+            assert_true(fabs(p[1].x - p[0].x) < 1e-9); /* vertical */
+            if (!(fabs(len - want) < 1e-9))
+                fail_msg("%s panel %d: %.9f drawn, %.9f solved", it->text, panel, len, want);
+            nq += is_q;
+            nb += !is_q;
+        } else if (it->kind == SCENE_POINT && strcmp(it->text, "<i>C</i>") == 0) {
+            assert_true(exercise_scene_page_to_road(pn, p[0], &panel, &road));
+            assert_true(fabs(road.y - sol[panel].C.y) < 1e-9);
+            assert_true(fabs(road.z - sol[panel].C.z) < 1e-9);
+            nc++;
+        }
+    }
+    assert_int_equal(nb, 3);
+    assert_int_equal(nc, 3);
+    assert_true(nq >= 2);
+    if (book) {
+        /* case 1's C lies outboard, far beyond the page at this scale: broken view */
+        assert_true(sol[0].C.y > set->axle[0].t / 2 + 3);
+        assert_int_equal(pn[0].break_side, 1);
+        assert_int_equal(pn[1].break_side, 0);
+        assert_int_equal(pn[2].break_side, 0);
+        /* and the lateral distance P-C is dimensioned with its true value */
+        char want[32];
+        snprintf(want, sizeof want, "%.2f m", sol[0].C.y - set->axle[0].t / 2);
+        bool found = false;
+        for (size_t k = 0; k < sc.nitems; k++)
+            found |= sc.items[k].kind == SCENE_DIMENSION && sc.items[k].text &&
+                     strcmp(sc.items[k].text, want) == 0;
+        assert_true(found);
+        /* nothing maps back from inside the break's gap */
+        struct vec2 gap = {(pn[0].break_x0 + pn[0].break_x1) / 2, pn[0].origin.y + 5};
+        assert_false(exercise_scene_page_to_road(pn, gap, NULL, NULL));
+        /* 1:20 or larger: the axles stay readable (the old panel 1 was 1:50) */
+        assert_true(s >= 50 - 1e-9);
+    }
+    /* everything on the page, margins balanced */
+    struct fig_bbox b = fig_scene_bbox(&sc);
+    if (!(b.x0 >= 3 && b.y0 >= 3 && b.x1 <= sc.width_mm - 3 && b.y1 <= sc.height_mm - 3))
+        fail_msg("exercise: drawing %g..%g x %g..%g on a %g x %g page", b.x0, b.x1, b.y0, b.y1,
+                 sc.width_mm, sc.height_mm);
+    if (!(fabs(b.x0 - (sc.width_mm - b.x1)) < 3))
+        fail_msg("exercise: margins left %g right %g", b.x0, sc.width_mm - b.x1);
+    scene_free(&sc);
+}
+
+static void test_9_10_layout(void **state)
+{
+    (void)state;
+    struct exercise_set set;
+    exercise_book(&set);
+    check_exercise_scene(&set, 6 * DEG, true);
+    check_exercise_scene(&set, -6 * DEG, false);
+    for (uint32_t seed = 0; seed < 60; seed++) {
+        assert_int_equal(exercise_generate(seed, &set), RB_OK);
+        check_exercise_scene(&set, 6 * DEG, false);
+    }
+}
+
 static void test_fit(void **state)
 {
     (void)state;
@@ -438,6 +537,7 @@ int main(void)
         cmocka_unit_test(test_9_4_pixels),
         cmocka_unit_test(test_9_2_end_poses),
         cmocka_unit_test(test_fit),
+        cmocka_unit_test(test_9_10_layout),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

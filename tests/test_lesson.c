@@ -16,9 +16,14 @@
 
 #include <cmocka.h>
 
+#include "dynamics.h"
+#include "exercise.h"
 #include "lesson.h"
+#include "live.h"
+#include "measure.h"
 #include "readout.h"
 #include "rotation.h"
+#include "vehicle.h"
 
 #define DEG (M_PI / 180.0)
 
@@ -61,10 +66,12 @@ static const struct lesson_question *question(const char *lesson, size_t step)
 static void test_shipped_lessons_load(void **state)
 {
     (void)state;
-    assert_int_equal(set.n, 3);
+    assert_true(set.n >= 3);
+    assert_true(lesson_set_find(&set, "roll-dynamics") >= 0);
+    assert_true(lesson_set_find(&set, "exercise-camber") >= 0);
     for (size_t i = 0; i < set.n; i++) {
         const struct lesson *l = &set.lessons[i];
-        assert_int_equal(l->number, (int)i + 1);
+        assert_true(i == 0 || l->number > set.lessons[i - 1].number);
         assert_true(l->nsteps >= 4);
         int questions = 0, adjustable = 0;
         for (size_t s = 0; s < l->nsteps; s++) {
@@ -234,6 +241,115 @@ static void test_lesson3_answers(void **state)
     within(question("3", 4), qe[1] / DEG);
 }
 
+/* --- lessons 7 and 8: answers from the dynamics and the exercise model ------------ */
+
+/* Steady state of the default car at speed_kmh with delta_deg of steer, by the
+ * closed forms of PHYSICS.md 6 (bicycle model, roll gradient, (9.46)). */
+struct steady_cf {
+    double ay, phi_deg, dz1_kn;
+};
+
+static struct steady_cf steady_closed_form(double speed_kmh, double delta_deg)
+{
+    struct vehicle veh;
+    vehicle_default(&veh);
+    struct dyn_params p;
+    assert_int_equal(dyn_params_from_vehicle(&veh, &p), RB_OK);
+    double l = p.a1 + p.a2, u = speed_kmh / 3.6, g = VEHICLE_G;
+    double K = p.m * (p.a2 / p.front.C - p.a1 / p.rear.C) / (l * l);
+    double r = u * delta_deg * DEG / (l * (1 + K * u * u));
+    double ay = u * r;
+    double d = (p.front.q * p.a2 + p.rear.q * p.a1) / l, H = p.h - d;
+    double kphi = p.front.k_phi + p.rear.k_phi;
+    double phi = p.m * ay * H / (kphi - p.m * g * H);
+    double Y1 = p.m * ay * p.a2 / l; /* steady: a1 Y1 = a2 Y2 */
+    double dz1 = (Y1 * p.front.q + p.front.k_phi * phi) / p.front.t;
+    return (struct steady_cf){ay, phi / DEG, dz1 / 1000};
+}
+
+static void test_lesson7_answers(void **state)
+{
+    (void)state;
+    const struct lesson *l = lesson_named("roll-dynamics");
+    assert_true(l->nsteps >= 4);
+    struct steady_cf s100 = steady_closed_form(100, 1), s140 = steady_closed_form(140, 1);
+    within(question("roll-dynamics", 1), s100.ay);
+    within(question("roll-dynamics", 2), s100.phi_deg);
+    within(question("roll-dynamics", 4), s100.dz1_kn);
+    within(question("roll-dynamics", 5), s140.phi_deg);
+    /* the choice: in steady state the axle moments about G balance */
+    const struct lesson_question *q = question("roll-dynamics", 3);
+    assert_int_equal(q->kind, LESSON_Q_CHOICE);
+    assert_non_null(strstr(q->choices[q->correct], "a_1 Y_1 = a_2 Y_2"));
+    /* the steps run the scene the questions are about */
+    for (size_t i = 0; i < l->nsteps; i++) {
+        assert_true(l->steps[i].has_live);
+        struct live_setup su;
+        live_setup_of(l->steps[i].scene, l->steps[i].values, &su);
+        assert_true(fabs(su.speed_kmh - 100) < 1e-9 && fabs(su.steer_deg - 1) < 1e-9);
+    }
+    /* and the run itself ends at that steady state (the transient has died out) */
+    struct live_setup su = {100, 1, 3};
+    struct live_result r;
+    assert_int_equal(live_run(&su, &r), RB_OK);
+    const struct dyn_sample *end = &r.run.s[r.run.n - 1];
+    assert_true(fabs(end->ay_M - s100.ay) < 0.01);
+    assert_true(fabs(end->phi / DEG - s100.phi_deg) < 0.01);
+    /* the terms balance: lateral (9.40) and roll (9.48) hold at every sample */
+    for (size_t i = 1; i < r.run.n; i += 17) {
+        struct live_term_values v;
+        live_terms_values(&r, LIVE_TERMS_LATERAL, &r.run.s[i], &v);
+        assert_true(fabs(v.lhs[0] + v.lhs[1] - v.rhs[0] - v.rhs[1]) < 1e-6 * (1 + fabs(v.rhs[0])));
+        live_terms_values(&r, LIVE_TERMS_ROLL, &r.run.s[i], &v);
+        assert_true(fabs(v.lhs[0] + v.lhs[1] - v.rhs[0] - v.rhs[1] - v.rhs[2]) <
+                    1e-6 * (1 + fabs(v.lhs[0])));
+    }
+    live_result_free(&r);
+}
+
+static void test_lesson8_questions(void **state)
+{
+    (void)state;
+    const struct lesson *l = lesson_named("exercise-camber");
+    int exercise = 0, measuring = 0, practice = 0;
+    for (size_t i = 0; i < l->nsteps; i++) {
+        const struct lesson_step *st = &l->steps[i];
+        measuring += st->measure;
+        if (st->question.kind != LESSON_Q_EXERCISE)
+            continue;
+        exercise++;
+        struct exercise_set ex;
+        double phi;
+        assert_int_equal(measure_exercise_of(st->scene, st->values, &ex, &phi), RB_OK);
+        practice += !ex.book;
+        assert_true(fabs(phi - EXERCISE_PHI_DEG * DEG) < 1e-12);
+        /* the model's own answer is right, its negative is a sign error */
+        struct exercise_solution sol;
+        assert_int_equal(exercise_solve(&ex.axle[st->question.ex_case], phi, &sol), RB_OK);
+        double right = st->question.ex_camber ? sol.camber / DEG : sol.ratio;
+        struct exercise_answer a = {true, right, NUMPARSE_UNIT_NONE}, b = {true, -right,
+                                                                          NUMPARSE_UNIT_NONE};
+        struct exercise_grade g;
+        bool cam = st->question.ex_camber;
+        exercise_grade(&ex, st->question.ex_case, phi, &sol, cam ? NULL : &a, cam ? &a : NULL,
+                       &g);
+        assert_int_equal(g.verdict, EXERCISE_CORRECT);
+        exercise_grade(&ex, st->question.ex_case, phi, &sol, cam ? NULL : &b, cam ? &b : NULL,
+                       &g);
+        assert_int_equal(g.verdict, EXERCISE_SIGN);
+    }
+    assert_true(exercise >= 3);
+    assert_true(measuring >= 3);
+    assert_int_equal(practice, 1);
+    /* case 1 of the book: (9.52) with the measured heights, q = -0.18 m, b = 1.26 m */
+    const struct lesson_question *q = question("exercise-camber", 1);
+    assert_int_equal(q->kind, LESSON_Q_EXERCISE);
+    assert_int_equal(q->ex_case, 0);
+    assert_false(q->ex_camber);
+    q = question("exercise-camber", 2);
+    assert_true(q->ex_camber);
+}
+
 /* --- malformed lessons ---------------------------------------------------------- */
 
 static const char good_head[] = "lesson 7 test\ntitle A test\n";
@@ -280,6 +396,30 @@ static const struct bad_case bad_cases[] = {
     {"step One\nscene box\n    text\nanswer 3 tolerance 1\n", 6, "belongs to a 'question number'"},
     {"step One\nscene box\n    text\nhint\n    h\n", 6, "belongs to a question"},
     {"scene box\n", 3, "belongs inside a step"},
+    /* live runs, terms, the ruler and exercise questions */
+    {"step One\nscene box\nlive phi\n    text\n", 5, "live needs a scene with the number 'speed'"},
+    {"step One\nscene plot-step\nlive phi nosuch\n    text\n", 5, "no quantity 'nosuch'"},
+    {"step One\nscene plot-step\nlive qs\n    text\n", 5, "at least one quantity"},
+    {"step One\nscene plot-step\nlive phi phi\n    text\n", 5, "named twice"},
+    {"step One\nscene plot-step\nlive phi\nlive ay\n    text\n", 6, "at most one live line"},
+    {"step One\nscene plot-step\nterms roll\n    text\n", 5, "after a live line"},
+    {"step One\nscene plot-step\nlive phi\nterms nosuch\n    text\n", 6, "no equation 'nosuch'"},
+    {"step One\nscene plot-step\nlive phi\nterms roll\nterms roll\n    text\n", 7,
+     "appears twice"},
+    {"step One\nscene plot-step\nlive phi\nadjust speed 40 160 10 keys rR\n    text\n", 3,
+     "restarts or pauses the live run"},
+    {"step One\nscene box\nmeasure\n    text\n", 5, "has no scale for a ruler"},
+    {"step One\nscene 9.10\nmeasure now\n    text\n", 5, "takes no words"},
+    {"step One\nscene 9.10\nmeasure\nadjust phi -10 10 1 keys mM\n    text\n", 3,
+     "starts the ruler"},
+    {"step One\nscene 9.10\n    text\nquestion exercise ratio 4\n", 6, "CASE is 1 to 3"},
+    {"step One\nscene 9.10\n    text\nquestion exercise slope 1\n", 6, "ratio|camber"},
+    {"step One\nscene box\n    text\nquestion exercise ratio 1\n", 6, "needs the scene 9.10"},
+    {"step One\nscene 9.10\n    text\nquestion exercise camber 1\n    What?\n"
+     "answer 1 tolerance 1\n",
+     8, "takes no answer line"},
+    {"step One\nscene 9.10\n    text\nquestion exercise camber 1\n    What?\n", 6,
+     "no explanation"},
     {"", 2, "no steps"},
 };
 
@@ -496,6 +636,8 @@ int main(void)
         cmocka_unit_test(test_lesson1_answers),
         cmocka_unit_test(test_lesson2_answers),
         cmocka_unit_test(test_lesson3_answers),
+        cmocka_unit_test(test_lesson7_answers),
+        cmocka_unit_test(test_lesson8_questions),
         cmocka_unit_test(test_bad_lessons_rejected_with_line),
         cmocka_unit_test(test_good_minimal_lesson),
         cmocka_unit_test(test_check_number),

@@ -90,6 +90,34 @@ static bool white(const struct png_meta_image *img, int x, int y)
     return png_meta_pixel(img, x, y, c) && c[0] == 255 && c[1] == 255 && c[2] == 255;
 }
 
+/* Labels are drawn after every line, so their white halo breaks a line that a
+ * later item draws across them: along the line's row, pixels beside the glyph are
+ * white.  Were the text drawn in item order, the line would cover the row solidly. */
+static void test_text_over_lines(void **state)
+{
+    (void)state;
+    struct scene sc;
+    scene_init(&sc, 60, 30);
+    struct scene_item *t = scene_text(&sc, ROLE_TEXT, (struct vec2){30, 15}, "I", SCENE_ANCHOR_C);
+    assert_non_null(t);
+    t->text_size = 24;
+    scene_line(&sc, SCENE_THICK, ROLE_DEFAULT, (struct vec2){5, 15}, (struct vec2){55, 15});
+    const char *p = path_in("halo.png");
+    /* 254 dpi: 10 px per mm; the line's row is (30 - 15) * 10 = 150 */
+    assert_int_equal(render_scene_to_file(&sc, &meta, p, RENDER_PNG, 254), RB_OK);
+    struct png_meta_image img;
+    assert_int_equal(png_meta_read(p, &img), RB_OK);
+    int gaps = 0;
+    for (int x = 250; x < 350; x++)
+        gaps += white(&img, x, 150);
+    assert_true(gaps >= 4); /* the halo each side of the stem: 0.45 mm = 4.5 px */
+    /* far from the text the line is unbroken */
+    for (int x = 60; x < 200; x++)
+        assert_true(dark(&img, x, 150));
+    png_meta_free(&img);
+    scene_free(&sc);
+}
+
 static void test_png_size_and_chunks(void **state)
 {
     (void)state;
@@ -368,7 +396,7 @@ int main(void)
         cmocka_unit_test(test_svg),                 cmocka_unit_test(test_pdf),
         cmocka_unit_test(test_reruns_identical),    cmocka_unit_test(test_font_fallback),
         cmocka_unit_test(test_refusals),            cmocka_unit_test(test_formats),
-        cmocka_unit_test(test_png_meta_roundtrip),
+        cmocka_unit_test(test_png_meta_roundtrip),  cmocka_unit_test(test_text_over_lines),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

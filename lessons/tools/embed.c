@@ -25,7 +25,7 @@ static int emit_file(FILE *out, int index, const char *path)
     while ((c = getc(in)) != EOF) {
         if (col++ % 16 == 0)
             fputs("\n   ", out);
-        fprintf(out, " 0x%02x,", (unsigned)c);
+        fprintf(out, " '\\x%02x',", (unsigned)c); /* a char literal: bytes over 0x7f fit */
     }
     fputs("\n    0x00};\n", out);
     int bad = ferror(in);

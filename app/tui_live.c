@@ -1,0 +1,157 @@
+/* tui_live.c - a step steer run live in the scene pane (lessons/live.h): the
+ * run is computed once per set of values, then revealed by the timer in real
+ * time; a changed speed or steer runs it again from the start. */
+#include "tui.h"
+
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
+static const struct lesson_step *step_of(const struct app *a)
+{
+    return &a->set->lessons[a->lesson].steps[a->step];
+}
+
+bool tui_live_animating(const struct app *a)
+{
+    return a->view == VIEW_LESSON && a->lesson >= 0 && a->live_ok && a->live_playing &&
+           step_of(a)->has_live;
+}
+
+static void restart(struct app *a)
+{
+    a->live_t = 0;
+    a->live_playing = true;
+    a->live_clock = now_s();
+}
+
+static void ensure_run(struct app *a)
+{
+    const struct lesson_step *st = step_of(a);
+    struct live_setup s;
+    live_setup_of(st->scene, a->values, &s);
+    if (a->live_ok && memcmp(&s, &a->live_setup, sizeof s) == 0)
+        return;
+    if (a->live_ok)
+        live_result_free(&a->live);
+    a->live_ok = false;
+    a->live_setup = s;
+    a->live_error[0] = '\0';
+    enum rb_status rs = live_run(&s, &a->live);
+    if (rs != RB_OK) {
+        snprintf(a->live_error, sizeof a->live_error, "The run cannot be computed here: %s.",
+                 rb_strerror(rs));
+        return;
+    }
+    a->live_ok = true;
+    restart(a);
+}
+
+void tui_live_readouts(struct app *a)
+{
+    const struct lesson_step *st = step_of(a);
+    ensure_run(a);
+    if (!a->live_ok)
+        return;
+    const char *state = a->live_playing ? "running (s pauses)"
+                        : a->live_t >= a->live_setup.duration_s - 1e-9 ? "finished (r runs it again)"
+                                                                       : "paused (s resumes)";
+    /* a short terminal has no room for both: the plot shows the values too */
+    if (!(st->nterms && a->rows < 32))
+        live_format_values(&a->live, &st->live, a->live_t, state, a->unicode,
+                           &a->readouts[a->nreadouts++]);
+    for (size_t i = 0; i < st->nterms; i++)
+        live_format_terms(&a->live, st->terms[i], a->live_t, a->unicode,
+                          &a->readouts[a->nreadouts++]);
+}
+
+void tui_live_render(struct app *a)
+{
+    const struct lesson_step *st = step_of(a);
+    int ch = a->layout.scene.h - 1, cw = a->layout.scene.w;
+    if (!a->live_ok) {
+        snprintf(a->scene_error, sizeof a->scene_error, "%s", a->live_error);
+        return;
+    }
+    if (ch < 1 || cw < 1 || a->layout.too_small) {
+        canvas_resize(&a->canvas, 0, 0);
+        return;
+    }
+    a->canvas.unicode = a->unicode;
+    a->canvas.fit_content = false; /* the plot is laid out in cells already */
+    if (canvas_resize(&a->canvas, cw, ch) != 0) {
+        snprintf(a->scene_error, sizeof a->scene_error, "Out of memory for the drawing.");
+        return;
+    }
+    enum rb_status s = live_plot_scene(&a->live, &st->live, a->live_t, cw, ch, &a->scene,
+                                       &a->live_shown);
+    if (s != RB_OK) {
+        snprintf(a->scene_error, sizeof a->scene_error,
+                 s == RB_EINVAL ? "The pane is too small for the plot: enlarge the terminal."
+                                : "The plot cannot be drawn: %s.",
+                 rb_strerror(s));
+        return;
+    }
+    canvas_render(&a->canvas, &a->scene);
+}
+
+void tui_live_handle(struct app *a, enum action act)
+{
+    const struct lesson_step *st = step_of(a);
+    if (!st->has_live) {
+        if (act != ACT_TICK) {
+            snprintf(a->status, sizeof a->status, "This step has no live run.");
+            a->dirty = true;
+        }
+        return;
+    }
+    if (!a->live_ok)
+        return;
+    switch (act) {
+    case ACT_TICK: {
+        if (!a->live_playing)
+            return;
+        double t = now_s(), dt = t - a->live_clock;
+        a->live_clock = t;
+        if (dt > 0.25) /* after a stall (a suspended terminal) go on, do not jump */
+            dt = 0.25;
+        a->live_t += dt;
+        if (a->live_t >= a->live_setup.duration_s) {
+            a->live_t = a->live_setup.duration_s;
+            a->live_playing = false;
+        }
+        break;
+    }
+    case ACT_RUN_RESTART:
+        restart(a);
+        a->status[0] = '\0';
+        break;
+    case ACT_RUN_PAUSE:
+        if (a->live_playing)
+            a->live_playing = false;
+        else if (a->live_t >= a->live_setup.duration_s - 1e-9)
+            restart(a);
+        else {
+            a->live_playing = true;
+            a->live_clock = now_s();
+        }
+        break;
+    default: return;
+    }
+    tui_lesson_refresh(a);
+}
+
+void tui_live_close(struct app *a)
+{
+    if (a->live_ok)
+        live_result_free(&a->live);
+    a->live_ok = false;
+    a->live_playing = false;
+}

@@ -1,0 +1,96 @@
+/* measure.h - the lesson player's ruler and protractor: the arithmetic between a
+ * terminal cell, the page of a scene and the model's metres, and the scenes that
+ * know their scale (exercise 9.9.1: "9.10" and "exercise-practice").
+ *
+ * Three coordinate systems:
+ *   cell   (col, row) of the scene pane, row DOWN; a cell is 2 x 4 braille dots;
+ *   page   millimetres, x right, y UP (figures/scene.h);
+ *   model  metres of one panel's front view: y lateral (left positive, the page's
+ *          +x), z up from the road, origin on the road under the unrolled centre
+ *          line (figures/exercise_scene.h, exercise_scene_panels).
+ * The fit between cells and page is the terminal canvas's (app/canvas.h: dot =
+ * ox + x scale, oy + (page_h - y) scale); it is passed in as plain numbers so
+ * that this arithmetic is tested without a terminal.  A point marked on a cell
+ * stands for the cell's centre, so a measurement is good to about one cell.
+ *
+ * Nothing here prints or keeps state.  Angles out in degrees, lengths in metres.
+ */
+#ifndef ROLLAB_MEASURE_H
+#define ROLLAB_MEASURE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "exercise.h"
+#include "readout.h"
+#include "registry.h"
+#include "scene.h"
+#include "status.h"
+
+#define MEASURE_MAX_FRAMES EXERCISE_CASES
+#define MEASURE_MAX_MARKS 3
+
+/* How a canvas of cols x rows cells shows the page (copied from struct canvas). */
+struct measure_fit {
+    int cols, rows;
+    double scale;   /* dots per mm */
+    double ox, oy;  /* dot position of the page's top-left corner */
+    double page_h;  /* page height, mm */
+};
+
+/* One panel of a scene with a known scale. */
+struct measure_frame {
+    double top, bottom;  /* page mm: the panel's band */
+    double mm_per_m;     /* drawing scale */
+    struct vec2 origin;  /* page mm of the model origin */
+    /* a broken view (exercise_scene.h): beyond page x break_x1 on side break_side
+     * (+1 right, -1 left, 0 none) the drawing is shifted by far_shift towards the axle */
+    int break_side;
+    double break_x0, break_x1, far_shift;
+};
+
+struct measure_frames {
+    struct measure_frame f[MEASURE_MAX_FRAMES];
+    size_t n;
+};
+
+/* The centre of a cell in page mm. */
+struct vec2 measure_cell_to_page(const struct measure_fit *f, int col, int row);
+/* The cell holding a page point; false when it falls outside the grid (the
+ * cell is then still written, possibly negative or beyond). */
+bool measure_page_to_cell(const struct measure_fit *f, struct vec2 mm, int *col, int *row);
+/* A page point in a frame's metres, the break undone (a point in the break's gap
+ * is read as on the near side). */
+struct vec2 measure_page_to_model(const struct measure_frame *fr, struct vec2 mm);
+/* The size of one cell in a frame's metres (width, height). */
+void measure_cell_size(const struct measure_fit *f, const struct measure_frame *fr, double *w_m,
+                       double *h_m);
+
+/* |b - a|. */
+double measure_distance(struct vec2 a, struct vec2 b);
+/* The angle a-vertex-b in degrees, 0..180; 0 when an arm has no length. */
+double measure_angle_deg(struct vec2 a, struct vec2 vertex, struct vec2 b);
+
+/* True when the scene has frames (a ruler can read metres on it). */
+bool measure_supported(const struct fig_def *def);
+/* The frames of a scene at these parameter values.  RB_EINVAL for a scene
+ * without a known scale; statuses of exercise_generate/exercise_scene_panels. */
+enum rb_status measure_frames_of(const struct fig_def *def, const double *values,
+                                 struct measure_frames *out);
+/* The exercise cases a scene draws and its roll angle (rad): the book's for
+ * "9.10", the seed's for "exercise-practice".  RB_EINVAL for other scenes. */
+enum rb_status measure_exercise_of(const struct fig_def *def, const double *values,
+                                   struct exercise_set *set, double *phi);
+
+/* Keep only the items of a scene lying wholly inside the band bottom..top of
+ * page y (one panel), so that a canvas fitted to the content shows that panel
+ * large.  The dropped items' text is freed. */
+void measure_keep_band(struct scene *sc, double bottom, double top);
+
+/* The ruler's readout: the cursor and the marks (page mm) in the frame's metres:
+ * the distance 1-2 (and 2-3) and, with three marks, the angle at mark 2. */
+void measure_format(const struct measure_fit *f, const struct measure_frame *fr, int panel,
+                    struct vec2 cursor, const struct vec2 *marks, int nmarks, bool unicode,
+                    struct readout_text *out);
+
+#endif
