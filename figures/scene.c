@@ -187,8 +187,7 @@ static void puts_(struct sink *s, const char *str)
     put(s, str, strlen(str));
 }
 
-/* Unicode subscript / superscript forms of the characters that have one. */
-static const char *script_char(char c, bool sup)
+const char *scene_script_char(char c, bool sup)
 {
     static const char *const sub_digits[10] = {"₀", "₁", "₂", "₃", "₄",
                                                "₅", "₆", "₇", "₈", "₉"};
@@ -201,9 +200,11 @@ static const char *script_char(char c, bool sup)
     case '-': return sup ? "⁻" : "₋";
     case '(': return sup ? "⁽" : "₍";
     case ')': return sup ? "⁾" : "₎";
+    case '=': return sup ? "⁼" : "₌";
     case 'i': return sup ? "ⁱ" : "ᵢ";
     case 'j': return sup ? NULL : "ⱼ";
-    case 'n': return sup ? "ⁿ" : NULL;
+    case 'k': return sup ? NULL : "ₖ";
+    case 'n': return sup ? "ⁿ" : "ₙ";
     case 'x': return sup ? NULL : "ₓ";
     case 'T': return sup ? "ᵀ" : NULL;
     default: return NULL;
@@ -228,7 +229,6 @@ size_t scene_markup_plain(const char *markup, bool unicode, char *buf, size_t si
 {
     struct sink s = {buf, size, 0};
     int sub = 0, sup = 0;
-    bool ascii_script_open = false;
 
     for (const char *p = markup ? markup : ""; *p;) {
         if (*p == '<') {
@@ -248,7 +248,6 @@ size_t scene_markup_plain(const char *markup, bool unicode, char *buf, size_t si
                 sub = 0;
             if (sup < 0)
                 sup = 0;
-            ascii_script_open = false;
             p = e + 1;
             continue;
         }
@@ -271,14 +270,13 @@ size_t scene_markup_plain(const char *markup, bool unicode, char *buf, size_t si
             continue;
         }
         if ((sub || sup) && unicode) {
-            const char *sc = script_char(*p, sup > 0);
+            const char *sc = scene_script_char(*p, sup > 0);
             if (sc) {
                 puts_(&s, sc);
                 p++;
                 continue;
             }
         }
-        (void)ascii_script_open;
         if (!unicode && (unsigned char)*p >= 0x80) {
             bool done = false;
             for (size_t i = 0; i < sizeof greek / sizeof greek[0] && !done; i++) {

@@ -155,6 +155,10 @@ static inline const struct vec2 *scene_item_pts(const struct scene *sc,
     return sc->pts + it->first;
 }
 
+/* The Unicode subscript (sup false) or superscript (sup true) form of c — digits,
+ * + - ( ) = and the letters that have one (i j k n x, T) — or NULL. */
+const char *scene_script_char(char c, bool sup);
+
 /* Markup -> plain text for a terminal: tags dropped, entities decoded, digits
  * and + - ( ) i j in <sub>/<sup> turned into Unicode sub/superscripts when
  * `unicode`, else written as "M1" / "x^2".  Greek letters are spelt out

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "measure.h"
+#include "scene.h"
 #include "numparse.h"
 
 /* --- light markup ------------------------------------------------------- */
@@ -42,30 +43,6 @@ static void put(struct sink *s, const char *str, size_t n)
 static void puts_(struct sink *s, const char *str)
 {
     put(s, str, strlen(str));
-}
-
-static const char *script_form(char c, bool sup)
-{
-    static const char *const sub_d[10] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};
-    static const char *const sup_d[10] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
-    if (c >= '0' && c <= '9')
-        return sup ? sup_d[c - '0'] : sub_d[c - '0'];
-    switch (c) {
-    case '+': return sup ? "⁺" : "₊";
-    case '-': return sup ? "⁻" : "₋";
-    case '(': return sup ? "⁽" : "₍";
-    case ')': return sup ? "⁾" : "₎";
-    case '=': return sup ? "⁼" : "₌";
-    case 'i': return sup ? "ⁱ" : "ᵢ";
-    case 'j': return sup ? NULL : "ⱼ";
-    case 'k': return sup ? NULL : "ₖ";
-    case 'n': return sup ? "ⁿ" : "ₙ";
-    case 'x': return sup ? NULL : "ₓ";
-    case 'y': return NULL;
-    case 'z': return NULL;
-    case 'T': return sup ? "ᵀ" : NULL;
-    default: return NULL;
-    }
 }
 
 /* The symbol named at p (after the backslash); length of the name in *n. */
@@ -104,10 +81,10 @@ static size_t script(struct sink *s, const char *p, bool sup, bool unicode)
      * not come out half raised. */
     bool all = unicode;
     for (const char *q = start; q < end && all; q++)
-        all = script_form(*q, sup) != NULL;
+        all = scene_script_char(*q, sup) != NULL;
     if (all) {
         for (const char *q = start; q < end; q++)
-            puts_(s, script_form(*q, sup));
+            puts_(s, scene_script_char(*q, sup));
     } else {
         if (sup)
             puts_(s, "^");
@@ -587,6 +564,8 @@ static enum rb_status do_question(struct parser *ps, char *rest)
         if (!*num || *end || c < 1 || c > EXERCISE_CASES)
             return fail(ps, ps->line, "question exercise %s CASE: CASE is 1 to %d", what,
                         EXERCISE_CASES);
+        if (!ps->step->scene) /* a first step without its scene line (found by fuzz_lesson) */
+            return fail(ps, ps->line, "an exercise question needs a scene line first");
         if (!measure_supported(ps->step->scene))
             return fail(ps, ps->line, "an exercise question needs the scene 9.10 or "
                         "exercise-practice, not '%s'", ps->step->scene->id);

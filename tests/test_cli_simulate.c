@@ -12,6 +12,7 @@
 #include <cmocka.h>
 
 #include "harness.h"
+#include "png_meta.h"
 
 #define G0 9.80665
 
@@ -200,6 +201,50 @@ static void expect_bad(const char *const *argv, const char *needle, const char *
     run_free(&r);
 }
 
+/* --plot draws the run: a PNG at 150 dpi with its text chunks and ink in every
+ * one of the four stacked panels; a bad extension is refused before anything runs. */
+static void test_plot(void **state)
+{
+    (void)state;
+    char *dir = make_temp_dir(), path[512], bad[512];
+    snprintf(path, sizeof path, "%s/run.png", dir);
+    struct run_result r;
+    run_rollabv(&r, "simulate", "--maneuver", "step", "--speed", "90", "--steer", "1.5",
+                "--plot", path, NULL);
+    assert_int_equal(r.status, 0);
+    assert_int_equal((int)r.err_len, 0);
+    run_free(&r);
+    struct png_meta_image img;
+    assert_int_equal(png_meta_read(path, &img), RB_OK);
+    assert_true(img.has_phys && fabs(img.dpi_x - 150) < 0.5);
+    const char *title = png_meta_text(&img, "Title");
+    assert_non_null(title);
+    assert_non_null(strstr(title, "Step steer"));
+    assert_non_null(strstr(title, "90 km/h"));
+    assert_non_null(png_meta_text(&img, "Software"));
+    /* every horizontal quarter of the page has dark pixels (a panel with curves) */
+    for (int k = 0; k < 4; k++) {
+        int dark = 0;
+        for (int y = img.height * k / 4; y < img.height * (k + 1) / 4; y += 2)
+            for (int x = 0; x < img.width; x += 2) {
+                unsigned char c[3];
+                if (png_meta_pixel(&img, x, y, c) && c[0] + c[1] + c[2] < 300)
+                    dark++;
+            }
+        assert_true(dark > 50);
+    }
+    png_meta_free(&img);
+    snprintf(bad, sizeof bad, "%s/run.gif", dir);
+    run_rollabv(&r, "simulate", "--maneuver", "step", "--plot", bad, NULL);
+    assert_int_equal(r.status, 2);
+    assert_int_equal(count_lines(r.err), 1);
+    assert_non_null(strstr(r.err, ".png, .svg or .pdf"));
+    assert_null(read_file(bad, NULL));
+    run_free(&r);
+    rm_rf(dir);
+    free(dir);
+}
+
 static void test_bad_inputs(void **state)
 {
     (void)state;
@@ -302,6 +347,7 @@ int main(void)
         cmocka_unit_test(test_csv_maneuver_and_text),
         cmocka_unit_test(test_liftoff_reported),
         cmocka_unit_test(test_modes_command),
+        cmocka_unit_test(test_plot),
         cmocka_unit_test(test_bad_inputs),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
