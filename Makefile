@@ -12,7 +12,8 @@ VERSION := 0.1.0
 BUILD ?= build
 ifeq ($(SAN),1)
 override BUILD := build/asan
-SANFLAGS := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
+SANFLAGS := -fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer \
+            -fno-sanitize-recover=all
 endif
 # FUZZ=1: the libraries built with clang for libFuzzer (make fuzz)
 ifeq ($(FUZZ),1)
@@ -77,7 +78,7 @@ GEN_LESSONS_OBJ :=
 LIB_ORDER = $(LESSONS_LIB) $(FIGURES_LIB) $(MODEL_LIB)
 
 .PHONY: all run check check-asan bench figures deps install uninstall clean tests fuzz \
-        fuzz-build
+        fuzz-build valgrind
 .DEFAULT_GOAL := all
 .SECONDARY:
 
@@ -157,7 +158,7 @@ fuzz: deps
 	    rm -rf build/fuzz/corpus-$$f; mkdir -p build/fuzz/corpus-$$f; \
 	    cp tests/corpus/$$f/* build/fuzz/corpus-$$f/ 2>/dev/null; \
 	    echo "fuzz $$f: $(FUZZ_TIME) s"; \
-	    build/fuzz/fuzz_$$f -max_total_time=$(FUZZ_TIME) -print_final_stats=1 \
+	    build/fuzz/fuzz_$$f -max_total_time=$(FUZZ_TIME) -timeout=10 -print_final_stats=1 \
 	        -artifact_prefix=build/fuzz/crashes/$$f- build/fuzz/corpus-$$f \
 	        2>build/fuzz/$$f.log || { tail -40 build/fuzz/$$f.log; exit 1; }; \
 	    grep -E 'stat::number_of_executed_units|stat::peak_rss' build/fuzz/$$f.log; \
@@ -171,6 +172,11 @@ check-asan: deps
 	@$(MAKE) --no-print-directory SAN=1 tests
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	    ROLLAB_SAN=1 sh tests/run-tests.sh $(patsubst tests/%.c,build/asan/tests/%,$(TEST_SRC))
+
+# memcheck over a full 'rollab figures', every command and a scripted lesson session
+valgrind: deps
+	@$(MAKE) --no-print-directory all
+	@sh tests/valgrind.sh $(BUILD)
 
 bench: deps
 	@$(MAKE) --no-print-directory OPT="-O2 -g -DNDEBUG" $(ROLLAB) $(RENDER_SO) $(BENCHES)
@@ -186,7 +192,8 @@ figures: all
 # The Debian 12 packages of DESIGN.md: installed with apt-get when we are root,
 # otherwise the exact command is printed and make stops.
 DEB_PKGS := gcc make pkg-config libncurses-dev libcairo2-dev libpango1.0-dev libpng-dev \
-            libgsl-dev libinih-dev fonts-cmu libcmocka-dev libvterm-dev clang libclang-rt-14-dev
+            libgsl-dev libinih-dev fonts-cmu libcmocka-dev libvterm-dev clang libclang-rt-14-dev \
+            valgrind tmux
 
 deps:
 	@missing=""; \

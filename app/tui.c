@@ -695,6 +695,7 @@ static void install_signals(void)
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
     sigaction(SIGHUP, &sa, NULL);
+    sigaction(SIGQUIT, &sa, NULL); /* Ctrl-backslash too: restore the terminal first */
 }
 
 int tui_run(struct lesson_set *set, int start_lesson)

@@ -88,6 +88,27 @@ static void expect(struct pty_term *t, const char *text)
     }
 }
 
+/* After a storm: the program still runs and has drawn a screen again.  Which view it
+ * is in depends on how the keys and the resizes interleaved (a Right in the menu opens
+ * a lesson, a '?' the help), so only that much is asserted here; the clean quit and the
+ * terminal come after. */
+static void expect_alive_and_drawn(struct pty_term *t)
+{
+    bool drawn = false;
+    for (int i = 0; i < WAIT / 50 && !drawn; i++) {
+        pty_pump(t, 50);
+        char *s = pty_screen(t);
+        drawn = s && strspn(s, " \n") < strlen(s);
+        free(s);
+    }
+    if (!drawn || pty_wait_exit(t, 0) != -1) {
+        fprintf(stderr, "after the storm: %s\n", drawn ? "the program ended" : "a blank screen");
+        dump(t);
+    }
+    assert_true(drawn);
+    assert_int_equal(pty_wait_exit(t, 0), -1);
+}
+
 /* Send keys one at a time, reading the screen between them, so neither side's buffer
  * fills (the program writes a frame per key; we must keep reading). */
 static void send_keys(struct pty_term *t, const char *key, int times)
@@ -179,15 +200,14 @@ static void test_resize_storm_menu_and_lesson(void **state)
     expect(t, "Yaw, pitch and roll");
     resize_storm(t);
     pty_send(t, "\x0c"); /* nothing needed, but a Ctrl-L must be harmless too */
-    expect(t, "Yaw, pitch and roll");
-    pty_send(t, "q");
-    expect_clean_end(t, pty_wait_exit(t, WAIT), 0);
+    expect_alive_and_drawn(t);
+    quit_after_abuse(t);
 
     const char *l1[] = {"lessons", "1", NULL};
     t = start(f, l1, 120, 40);
     expect(t, "Lesson 1");
     resize_storm(t);
-    expect(t, "Lesson 1");
+    expect_alive_and_drawn(t);
     quit_after_abuse(t);
 }
 
@@ -212,7 +232,7 @@ static void test_resize_storm_every_lesson(void **state)
         expect(t, head);
         send_keys(t, "n", 2);
         resize_storm(t);
-        expect(t, head);
+        expect_alive_and_drawn(t);
         quit_after_abuse(t);
     }
 }
@@ -344,8 +364,10 @@ static void test_sigterm_mid_lesson_keeps_progress(void **state)
 static void test_sighup_while_typing(void **state)
 {
     struct fixture *f = *state;
-    const int sigs[] = {SIGHUP, SIGTERM, SIGINT};
-    for (size_t i = 0; i < 3; i++) {
+    /* SIGQUIT is what Ctrl-backslash sends: it used to kill the player with the
+     * terminal left in the alternate screen, raw */
+    const int sigs[] = {SIGHUP, SIGTERM, SIGINT, SIGQUIT};
+    for (size_t i = 0; i < 4; i++) {
         const char *args[] = {"lessons", "2", NULL};
         struct pty_term *t = start(f, args, 100, 30);
         expect(t, "Lesson 2");

@@ -82,6 +82,8 @@ static const struct bad_case cases[] = {
     {{"lessons", "--list"}, "in/nosuch", "in/nosuch"},
     {{"lessons", "--list"}, "in/L-dup", "02-b.lesson"},
     {{"lessons", "1"}, "in/L-empty", "01-a.lesson:1:"},
+    /* found by fuzz_lesson: an exercise question in a step with no scene crashed */
+    {{"lessons", "--list"}, "in/L-exercise", "01-a.lesson:4: an exercise question needs a scene line first"},
     /* ---- lessons ---- */
     {{"lessons", "99"}, NULL, "no lesson '99'"},
     {{"lessons", "nosuch"}, NULL, "no lesson 'nosuch'"},
@@ -409,7 +411,7 @@ static void make_fixtures(void)
     puts_file("in/one.csv", "t,delta\n0,1\n");
 
     const char *dirs[] = {"in/L-empty", "in/L-garbage", "in/L-long", "in/L-final-cr", "in/L-none",
-                          "in/L-dup"};
+                          "in/L-dup", "in/L-exercise"};
     for (size_t i = 0; i < sizeof dirs / sizeof dirs[0]; i++)
         assert_int_equal(mkdir(dirs[i], 0755), 0);
     put("in/L-empty/01-a.lesson", "", 0);
@@ -418,6 +420,8 @@ static void make_fixtures(void)
     puts_file("in/L-final-cr/01-a.lesson", "lesson 1 x\r"); /* the fuzzer's hang */
     puts_file("in/L-dup/01-a.lesson", good_lesson);
     puts_file("in/L-dup/02-b.lesson", good_lesson); /* the same number and name again */
+    puts_file("in/L-exercise/01-a.lesson",
+              "lesson 1 a\ntitle A\nstep One\nquestion exercise ratio 1\n    What?\n");
 }
 
 static int setup(void **state)
@@ -647,6 +651,23 @@ static void test_regress_lesson_final_cr(void **state)
     lesson_free(&l);
 }
 
+/* fuzz_lesson: "question exercise" in a first step that has no scene line read the
+ * missing scene's name (a NULL pointer). */
+static void test_regress_lesson_exercise_without_scene(void **state)
+{
+    (void)state;
+    char *t = corpus_file("lesson/regress-exercise-without-scene", NULL);
+    struct lesson l;
+    char err[256];
+    assert_int_equal(lesson_parse("x.lesson", t, &l, err, sizeof err), RB_EPARSE);
+    assert_non_null(strstr(err, "x.lesson:"));
+    assert_null(strchr(err, '\n'));
+    free(t);
+    const char text[] = "lesson 1 a\ntitle A\nstep One\nquestion exercise camber 2\n";
+    assert_int_equal(lesson_parse("y.lesson", text, &l, err, sizeof err), RB_EPARSE);
+    assert_string_equal(err, "y.lesson:4: an exercise question needs a scene line first");
+}
+
 /* A steer table with a BOM and no header: every row is a row. */
 static void test_regress_csv_bom(void **state)
 {
@@ -670,6 +691,7 @@ int main(void)
         cmocka_unit_test(test_options_without_value),
         cmocka_unit_test(test_accepted_variants),
         cmocka_unit_test(test_regress_lesson_final_cr),
+        cmocka_unit_test(test_regress_lesson_exercise_without_scene),
         cmocka_unit_test(test_regress_csv_bom),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
