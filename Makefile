@@ -64,6 +64,10 @@ MODEL_LIB   := $(BUILD)/libmodel.a
 FIGURES_LIB := $(BUILD)/libfigures.a
 LESSONS_LIB := $(BUILD)/liblessons.a
 SUPPORT_LIB := $(BUILD)/libtestsupport.a
+# app/ without main() and the renderer loader, for tests and benchmarks that drive
+# the player's code in-process
+APP_LIB     := $(BUILD)/libapp.a
+APP_LIB_SRC := $(filter-out app/main.c app/render_loader.c,$(APP_SRC))
 ROLLAB      := $(BUILD)/rollab
 RENDER_SO   := $(BUILD)/rollab-cairo.so
 LIBDIR      ?= $(PREFIX)/lib
@@ -110,6 +114,10 @@ $(LESSONS_LIB): $(call obj,$(LESSONS_SRC)) $(GEN_LESSONS_OBJ)
 	@mkdir -p $(dir $@)
 	$(Q)rm -f $@ && $(AR) rcs $@ $^
 
+$(APP_LIB): $(call obj,$(APP_LIB_SRC))
+	@mkdir -p $(dir $@)
+	$(Q)rm -f $@ && $(AR) rcs $@ $^
+
 $(SUPPORT_LIB): $(call obj,$(SUPPORT_SRC))
 	@mkdir -p $(dir $@)
 	$(Q)rm -f $@ && $(AR) rcs $@ $^
@@ -130,12 +138,13 @@ $(RENDER_SO): $(patsubst %.c,$(BUILD)/pic/%.o,$(RENDER_SRC))
 	@$(if $(V),,echo "  LD      $@")
 	$(Q)$(CC) $(ALL_LDFLAGS) -shared -Wl,-Bsymbolic -o $@ $^ $(RENDER_LIBS) $(LIBS_M)
 
-# Every test program links the libraries (never app/) and the support code.
-$(BUILD)/tests/%: $(BUILD)/tests/%.o $(SUPPORT_LIB) $(LIB_ORDER)
+# Every test program links the support code, the app library and the libraries.
+$(BUILD)/tests/%: $(BUILD)/tests/%.o $(SUPPORT_LIB) $(APP_LIB) $(LIB_ORDER)
 	@$(if $(V),,echo "  LD      $@")
-	$(Q)$(CC) $(ALL_LDFLAGS) -o $@ $< $(SUPPORT_LIB) $(LIB_ORDER) $(PKG_LIBS) $(TEST_LIBS) $(LIBS_M)
+	$(Q)$(CC) $(ALL_LDFLAGS) -o $@ $< $(SUPPORT_LIB) $(APP_LIB) $(LIB_ORDER) $(PKG_LIBS) \
+	    $(TEST_LIBS) $(LIBS_M)
 
-tests: $(ROLLAB) $(RENDER_SO) $(TESTS)
+tests: $(ROLLAB) $(RENDER_SO) $(TESTS) $(BENCHES)
 
 # libFuzzer targets: tests/fuzz_NAME.c, seed corpus tests/corpus/NAME/.  Each runs
 # FUZZ_TIME seconds (default 60) on a copy of its corpus; a crash leaves its input

@@ -313,9 +313,19 @@ static int select_figures(char *only, const struct fig_def **sel, size_t cap, si
                 sel[(*n)++] = fig_at(i);
         return 0;
     }
-    for (char *tok = strtok(only, ","); tok; tok = strtok(NULL, ",")) {
+    /* strtok would skip empty items silently: "9.4,,9.5" is a typing slip to report */
+    for (char *tok = only, *next; tok; tok = next) {
+        next = strchr(tok, ',');
+        if (next)
+            *next++ = '\0';
         while (*tok == ' ')
             tok++;
+        size_t len = strlen(tok);
+        while (len && tok[len - 1] == ' ')
+            tok[--len] = '\0';
+        if (!*tok)
+            return cli_error("--only: an empty figure ID in the list (IDs are separated by "
+                             "single commas, e.g. 9.4,9.10)");
         const struct fig_def *d = fig_find(tok);
         if (!d)
             return unknown_id(tok);
@@ -325,8 +335,6 @@ static int select_figures(char *only, const struct fig_def **sel, size_t cap, si
         if (!dup && *n < cap)
             sel[(*n)++] = d;
     }
-    if (*n == 0)
-        return cli_error("--only: no figure IDs given");
     return 0;
 }
 

@@ -237,7 +237,9 @@ enum lesson_verdict lesson_check_number(const struct lesson_question *q, const c
     double v;
     enum numparse_unit unit;
     char text[128];
-    snprintf(text, sizeof text, "%s", typed ? typed : "");
+    /* a longer answer is no number anyone typed; never read a cut-off prefix */
+    if (snprintf(text, sizeof text, "%s", typed ? typed : "") >= (int)sizeof text)
+        return LESSON_UNREADABLE;
     /* people type the question's own unit too ("3 deg/s", "12 %") */
     size_t ul = strlen(q->unit), tl = strlen(text);
     while (tl && text[tl - 1] == ' ')
