@@ -177,6 +177,11 @@ static void fill_polygon(struct canvas *c, const struct vec2 *q, size_t n, struc
         xmin = fmin(xmin, q[i].x), xmax = fmax(xmax, q[i].x);
     }
     bool sparse = (xmax - xmin) * (ymax - ymin) > 80;
+    /* In ASCII a cell is one character, not eight dots: a sparse fill would be a
+     * field of '.' that hides the edges it is meant to set off.  Small fills
+     * (arrowheads, markers) stay. */
+    if (sparse && !c->unicode)
+        return;
     int y0 = (int)floor(ymin), y1 = (int)ceil(ymax);
     if (y0 < 0)
         y0 = 0;

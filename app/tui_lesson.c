@@ -55,21 +55,22 @@ static void param_label(const char *key, bool unicode, char *buf, size_t size)
 
 static void value_text(double v, const char *unit, bool unicode, char *buf, size_t size)
 {
-    const char *u = unit;
+    /* degrees hug the number (6°); other units are set off by a space (100 km/h) */
+    const char *u = unit, *sep = unit[0] ? " " : "";
     if (strcmp(unit, "deg") == 0)
-        u = unicode ? "°" : " deg";
+        u = unicode ? "°" : " deg", sep = "";
     else if (strcmp(unit, "deg/s") == 0)
-        u = unicode ? "°/s" : " deg/s";
+        u = unicode ? "°/s" : " deg/s", sep = "";
     else if (strcmp(unit, "deg/s^2") == 0)
-        u = unicode ? "°/s²" : " deg/s^2";
+        u = unicode ? "°/s²" : " deg/s^2", sep = "";
     if (fabs(v) < 1e-9)
         v = 0;
     char num[32];
     snprintf(num, sizeof num, "%g", v);
     if (unicode && num[0] == '-')
-        snprintf(buf, size, "−%s%s", num + 1, u);
+        snprintf(buf, size, "−%s%s%s", num + 1, sep, u);
     else
-        snprintf(buf, size, "%s%s", num, u);
+        snprintf(buf, size, "%s%s%s", num, sep, u);
 }
 
 /* --- refresh: everything draw needs --------------------------------------------- */
