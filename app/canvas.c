@@ -383,14 +383,56 @@ static bool text_clashes(const struct canvas *c, int left, int top, int w, int h
     return false;
 }
 
+/* Break plain text so no line is wider than cols: at a gap of two or more
+ * spaces where one falls in the second half of the line (titles set their parts
+ * apart so), else at the last space that fits.  A word wider than the canvas is
+ * left whole; the caller ends it with an ellipsis. */
+static void wrap_plain(const char *in, int cols, char *out, size_t size)
+{
+    size_t o = 0;
+    const char *s = in;
+    while (*s && o + 1 < size) {
+        const char *e = strchr(s, '\n');
+        size_t n = e ? (size_t)(e - s) : strlen(s), cut = n;
+        if (line_width(s, n) > cols) {
+            size_t gap = 0, space = 0;
+            for (size_t i = 1; i < n && line_width(s, i) <= cols; i++) {
+                if (s[i] != ' ')
+                    continue;
+                space = i;
+                if (s[i - 1] != ' ' && i + 1 < n && s[i + 1] == ' ' &&
+                    line_width(s, i) >= cols / 2)
+                    gap = i;
+            }
+            cut = gap ? gap : space ? space : n;
+        }
+        size_t k = cut < size - 1 - o ? cut : size - 1 - o;
+        memcpy(out + o, s, k);
+        o += k;
+        while (o > 0 && out[o - 1] == ' ')
+            o--;
+        s += cut;
+        while (*s == ' ')
+            s++;
+        if (cut < n || e) { /* a line of our own, or the text's own break */
+            if (o + 1 < size)
+                out[o++] = '\n';
+            if (cut == n)
+                s++; /* past the '\n' */
+        }
+    }
+    out[o] = '\0';
+}
+
 /* Place plain text by anchor around page point p. */
 static void text_at(struct canvas *c, struct vec2 p, const char *markup, enum scene_anchor anchor,
                     enum scene_role role)
 {
     if (!markup || !*markup)
         return;
-    char buf[512];
-    scene_markup_plain(markup, c->unicode, buf, sizeof buf);
+    char plain[512], buf[600];
+    scene_markup_plain(markup, c->unicode, plain, sizeof plain);
+    wrap_plain(plain, c->cols, buf, sizeof buf); /* a pane narrower than the text */
     /* lines and the widest one */
     const char *lines[8];
     size_t lens[8];
@@ -444,6 +486,24 @@ static void text_at(struct canvas *c, struct vec2 p, const char *markup, enum sc
     }
     for (int i = 0; i < nl; i++) {
         int lw = line_width(lines[i], lens[i]);
+        if (lw > c->cols && c->cols > 1) {
+            /* one word wider than the canvas: as much as fits and an ellipsis */
+            char cut[600];
+            size_t k = 0;
+            for (int cw = 0; k < lens[i] && cw < c->cols - 1;) {
+                size_t m = utf8_len((const unsigned char *)lines[i] + k);
+                if (!is_combining((const unsigned char *)lines[i] + k, m))
+                    cw++;
+                k += m;
+            }
+            while (k < lens[i] && is_combining((const unsigned char *)lines[i] + k,
+                                               utf8_len((const unsigned char *)lines[i] + k)))
+                k += utf8_len((const unsigned char *)lines[i] + k);
+            memcpy(cut, lines[i], k);
+            strcpy(cut + k, c->unicode ? "\xe2\x80\xa6" : "~");
+            put_text_line(c, 0, top + i, cut, strlen(cut), role);
+            continue;
+        }
         put_text_line(c, left + (w - lw) / 2, top + i, lines[i], lens[i], role);
     }
 }

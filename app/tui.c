@@ -80,6 +80,9 @@ const struct tui_key tui_keys[] = {
 };
 const size_t tui_key_count = sizeof tui_keys / sizeof tui_keys[0];
 
+const char tui_mouse_help[] = "click picks (a lesson, a value, a point); wheel scrolls";
+static const char mouse_help_short[] = "click picks or opens, wheel scrolls";
+
 #undef M
 #undef L
 #undef H
@@ -515,6 +518,14 @@ void tui_help_draw(const struct app *a)
         tui_put(yr++, xr + 2, a->cols - xr - 3,
                 a->unicode ? "0.5  −0.5  30°  30 deg  0.52 rad" : "0.5  -0.5  30 deg  0.52 rad",
                 A_NORMAL, 0);
+        yr++;
+    }
+    if (a->mouse && yr < a->rows - 3) { /* no key of the table: a line of its own */
+        int w2 = a->cols - xr - 3;
+        tui_put(yr++, xr, a->cols - xr - 1, "Mouse", tui_ui_attr(a, UI_TITLE), 0);
+        tui_put(yr++, xr + 2, w2,
+                tui_text_width(tui_mouse_help) <= w2 ? tui_mouse_help : mouse_help_short,
+                A_NORMAL, 0);
     }
     tui_footer(a, "any key  back to where you were");
 }
@@ -621,8 +632,51 @@ static void relayout(struct app *a)
     a->dirty = true;
 }
 
+/* A curses mouse event as one of ours; false for one we do not use. */
+static bool mouse_kind_of(mmask_t b, enum tui_mouse_kind *kind)
+{
+    if (b & BUTTON1_DOUBLE_CLICKED)
+        *kind = MOUSE_DOUBLE;
+    else if (b & (BUTTON1_CLICKED | BUTTON1_PRESSED))
+        *kind = MOUSE_CLICK;
+    else if (b & BUTTON4_PRESSED)
+        *kind = MOUSE_WHEEL_UP;
+#ifdef BUTTON5_PRESSED
+    else if (b & BUTTON5_PRESSED)
+        *kind = MOUSE_WHEEL_DOWN;
+#endif
+    else
+        return false;
+    return true;
+}
+
+static void handle_mouse(struct app *a)
+{
+    MEVENT ev;
+    enum tui_mouse_kind kind;
+    if (getmouse(&ev) != OK || !mouse_kind_of(ev.bstate, &kind))
+        return;
+    if (a->rows < TUI_MIN_ROWS || a->cols < TUI_MIN_COLS)
+        return;
+    if (a->view == VIEW_HELP) { /* like any key: a click goes back */
+        if (kind == MOUSE_CLICK || kind == MOUSE_DOUBLE) {
+            a->view = a->help_from;
+            a->dirty = true;
+        }
+        return;
+    }
+    if (a->view == VIEW_LESSON)
+        tui_lesson_mouse(a, kind, ev.y, ev.x);
+    else
+        tui_menu_mouse(a, kind, ev.y, ev.x);
+}
+
 static void handle_key(struct app *a, int ch)
 {
+    if (ch == KEY_MOUSE) {
+        handle_mouse(a);
+        return;
+    }
     if (ch == KEY_RESIZE) {
         relayout(a);
         return;
@@ -730,6 +784,15 @@ int tui_run(struct lesson_set *set, int start_lesson)
     keypad(stdscr, TRUE);
     set_escdelay(25);
     curs_set(0);
+    /* the mouse only where the terminal reports one (terminfo kmous, or gpm);
+     * elsewhere nothing is asked of the terminal and the keys do it all */
+    mmask_t want = BUTTON1_CLICKED | BUTTON1_PRESSED | BUTTON1_DOUBLE_CLICKED | BUTTON4_PRESSED;
+#ifdef BUTTON5_PRESSED
+    want |= BUTTON5_PRESSED;
+#endif
+    a.mouse = mousemask(want, NULL) != 0 && has_mouse();
+    if (!a.mouse)
+        mousemask(0, NULL);
     timeout(250); /* the timer tick: signals are noticed within a quarter second */
     colours_init(&a);
     getmaxyx(stdscr, a.rows, a.cols);
@@ -755,6 +818,8 @@ int tui_run(struct lesson_set *set, int start_lesson)
     }
     tui_lesson_close(&a);
     tui_save_progress(&a);
+    if (a.mouse)
+        mousemask(0, NULL); /* the terminal's own selection back */
     curs_set(1);
     endwin();
     delscreen(scr);

@@ -84,6 +84,15 @@ const char *tui_action_help(enum action a);
 /* The action of a key in a view, ACT_NONE when unbound. */
 enum action tui_key_action(int key, enum view v);
 
+/* The mouse, when the terminal has one (optional: every mouse action has a
+ * key).  Curses' button masks are turned into these by tui.c, so the views
+ * need no curses types; y, x are screen cells. */
+enum tui_mouse_kind { MOUSE_CLICK = 0, MOUSE_DOUBLE, MOUSE_WHEEL_UP, MOUSE_WHEEL_DOWN };
+/* Text lines one turn of the wheel scrolls. */
+#define TUI_WHEEL_LINES 3
+/* The help's line about the mouse (shown when it is on; a shorter one when narrow). */
+extern const char tui_mouse_help[];
+
 enum answer_state { ANS_OPEN = 0, ANS_RIGHT, ANS_REVEALED };
 
 /* A wrapped line of the text pane. */
@@ -106,6 +115,7 @@ struct app {
     struct lesson_set *set;
     struct progress progress;
     bool unicode, color;
+    bool mouse;             /* curses reports clicks and the wheel here */
     int rows, cols;
     enum view view, help_from;
     bool quit, dirty;
@@ -175,6 +185,11 @@ struct tui_layout tui_layout_for(const struct app *a);
 /* Views. */
 void tui_menu_draw(const struct app *a);
 void tui_menu_handle(struct app *a, enum action act);
+/* The lesson under screen row y, or -1 (the rows tui_menu_draw uses). */
+int tui_menu_hit(const struct app *a, int y);
+void tui_menu_mouse(struct app *a, enum tui_mouse_kind kind, int y, int x);
+/* Mouse in the lesson view (text, controls, the ruler's scene). */
+void tui_lesson_mouse(struct app *a, enum tui_mouse_kind kind, int y, int x);
 void tui_lesson_draw(const struct app *a);
 void tui_lesson_handle(struct app *a, enum action act);
 /* A key that is not in the table: the step's own parameter keys, typed
@@ -205,6 +220,9 @@ void tui_measure_finish(struct app *a);    /* after rendering: fit, marks, reado
 void tui_measure_handle(struct app *a, enum action act);
 /* Cursor and marks over the scene pane (draw only). */
 void tui_measure_draw(const struct app *a);
+/* A click in the scene: the ruler out, the cursor on the canvas cell at
+ * (col, row) and the point marked.  False when the cell is off the drawing. */
+bool tui_measure_click(struct app *a, int col, int row);
 void tui_measure_reset(struct app *a, int panel);
 /* Footer: keys as "key label" items; fits those that have room, in priority order. */
 void tui_footer_fit(const struct app *a, const char *const *items, size_t n);

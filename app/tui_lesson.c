@@ -625,6 +625,40 @@ void tui_lesson_handle(struct app *a, enum action act)
     a->dirty = true;
 }
 
+/* --- mouse -------------------------------------------------------------------------- */
+
+static bool in_rect(const struct rect *r, int y, int x)
+{
+    return y >= r->y && y < r->y + r->h && x >= r->x && x < r->x + r->w;
+}
+
+void tui_lesson_mouse(struct app *a, enum tui_mouse_kind kind, int y, int x)
+{
+    const struct lesson_step *st = cur_step(a);
+    const struct tui_layout *l = &a->layout;
+    if (kind == MOUSE_WHEEL_UP || kind == MOUSE_WHEEL_DOWN) {
+        /* the wheel scrolls the text wherever the pointer is: the text is the one
+         * thing on this screen that scrolls */
+        for (int i = 0; i < TUI_WHEEL_LINES; i++)
+            tui_lesson_handle(a, kind == MOUSE_WHEEL_UP ? ACT_UP : ACT_DOWN);
+        return;
+    }
+    if (a->input_active) /* typing an answer: a stray click changes nothing */
+        return;
+    if (st->nadjust && in_rect(&l->controls, y, x)) {
+        int i = y - l->controls.y;
+        if (i >= 0 && i < (int)st->nadjust && i != a->focus) {
+            a->focus = i;
+            a->status[0] = '\0';
+            a->dirty = true;
+        }
+        return;
+    }
+    /* the drawing starts one row below the pane's title */
+    if (st->measure && in_rect(&l->scene, y, x) && y > l->scene.y)
+        tui_measure_click(a, x - l->scene.x, y - l->scene.y - 1);
+}
+
 /* --- draw ---------------------------------------------------------------------------- */
 
 static void draw_header(const struct app *a)
@@ -697,7 +731,12 @@ static void draw_canvas(const struct app *a)
                  a->panel + 1, a->frames.n, 1000 / f->mm_per_m,
                  a->measuring ? "" : ", m: ruler");
     }
-    tui_put(r->y, r->x, r->w, title, tui_ui_attr(a, UI_DIM), 0);
+    if (tui_text_width(title) > r->w && r->w > 1) { /* a narrow pane: cut, and say so */
+        int n = tui_put(r->y, r->x, r->w - 1, title, tui_ui_attr(a, UI_DIM), 0);
+        tui_put(r->y, r->x + n, 1, a->unicode ? "…" : "~", tui_ui_attr(a, UI_DIM), 0);
+    } else {
+        tui_put(r->y, r->x, r->w, title, tui_ui_attr(a, UI_DIM), 0);
+    }
     if (a->scene_error[0]) {
         tui_put(r->y + 2, r->x, r->w, a->scene_error, tui_ui_attr(a, UI_BAD), 0);
         return;

@@ -137,6 +137,20 @@ void tui_measure_handle(struct app *a, enum action act)
     tui_lesson_refresh(a);
 }
 
+bool tui_measure_click(struct app *a, int col, int row)
+{
+    const struct lesson_step *st = step_of(a);
+    if (!st->measure || !a->frames_ok || a->scene_error[0] || col < 0 || row < 0 ||
+        col >= a->canvas.cols || row >= a->canvas.rows)
+        return false;
+    a->status[0] = '\0';
+    a->measuring = true; /* a click on the drawing brings the ruler out */
+    a->cur_col = col;
+    a->cur_row = row;
+    tui_measure_handle(a, ACT_MARK);
+    return true;
+}
+
 void tui_measure_draw(const struct app *a)
 {
     const struct lesson_step *st = step_of(a);

@@ -6,6 +6,74 @@
 
 #include "curses_compat.h"
 
+#define MENU_TOP 4 /* the first lesson's row */
+
+/* The selected lesson's summary on up to two lines, broken at a space: the
+ * first in sum, the second returned (inside sum), or NULL. */
+static char *summary_split(const struct app *a, const struct lesson *l, char *sum, size_t size)
+{
+    lesson_markup(l->summary, a->unicode, sum, size);
+    int w = a->cols - 10;
+    if (tui_text_width(sum) <= w)
+        return NULL;
+    int col = 0;
+    char *brk = NULL;
+    for (char *p = sum; *p; p++) {
+        if ((*p & 0xC0) != 0x80)
+            col++;
+        if (*p == ' ' && col <= w)
+            brk = p;
+    }
+    if (!brk)
+        return NULL;
+    *brk = '\0';
+    return brk + 1;
+}
+
+/* Rows a lesson takes in the menu: its line, the summary when selected, a gap. */
+static int item_rows(const struct app *a, size_t i)
+{
+    const struct lesson *l = &a->set->lessons[i];
+    if ((int)i != a->menu_sel || !l->summary)
+        return 2;
+    char sum[512];
+    return summary_split(a, l, sum, sizeof sum) ? 4 : 3;
+}
+
+int tui_menu_hit(const struct app *a, int y)
+{
+    int top = MENU_TOP;
+    for (size_t i = 0; i < a->set->n && top < a->rows - 4; i++) {
+        int h = item_rows(a, i);
+        if (y >= top && y < top + h - 1) /* the gap below belongs to no lesson */
+            return (int)i;
+        top += h;
+    }
+    return -1;
+}
+
+void tui_menu_mouse(struct app *a, enum tui_mouse_kind kind, int y, int x)
+{
+    (void)x; /* a lesson's whole row is its target */
+    switch (kind) {
+    case MOUSE_WHEEL_UP: tui_menu_handle(a, ACT_UP); return;
+    case MOUSE_WHEEL_DOWN: tui_menu_handle(a, ACT_DOWN); return;
+    case MOUSE_CLICK:
+    case MOUSE_DOUBLE: break;
+    }
+    int i = tui_menu_hit(a, y);
+    if (i < 0)
+        return;
+    /* the first click chooses, a click on the chosen one (or a double click) opens */
+    if (i == a->menu_sel || kind == MOUSE_DOUBLE) {
+        a->menu_sel = i;
+        tui_menu_handle(a, ACT_ENTER);
+    } else {
+        a->menu_sel = i;
+        a->dirty = true;
+    }
+}
+
 void tui_menu_draw(const struct app *a)
 {
     move(0, 0);
@@ -19,7 +87,7 @@ void tui_menu_draw(const struct app *a)
                   a->unicode, buf, sizeof buf);
     tui_put(2, 2, a->cols - 4, buf, A_NORMAL, A_BOLD);
 
-    int y = 4;
+    int y = MENU_TOP;
     for (size_t i = 0; i < a->set->n && y < a->rows - 4; i++) {
         const struct lesson *l = &a->set->lessons[i];
         bool sel = (int)i == a->menu_sel;
@@ -54,25 +122,9 @@ void tui_menu_draw(const struct app *a)
         tui_put(y, a->cols - 3 - pw, pw, prog, attr, attr);
         y++;
         if (sel && l->summary) {
-            /* the summary on up to two lines, broken at a space */
             char sum[512];
-            lesson_markup(l->summary, a->unicode, sum, sizeof sum);
+            char *rest = summary_split(a, l, sum, sizeof sum);
             int w = a->cols - 10;
-            char *rest = NULL;
-            if (tui_text_width(sum) > w) {
-                int col = 0;
-                char *brk = NULL;
-                for (char *p = sum; *p; p++) {
-                    if ((*p & 0xC0) != 0x80)
-                        col++;
-                    if (*p == ' ' && col <= w)
-                        brk = p;
-                }
-                if (brk) {
-                    *brk = '\0';
-                    rest = brk + 1;
-                }
-            }
             tui_put(y++, 8, w, sum, tui_ui_attr(a, UI_DIM), A_BOLD);
             if (rest)
                 tui_put(y++, 8, w, rest, tui_ui_attr(a, UI_DIM), A_BOLD);

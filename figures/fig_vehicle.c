@@ -42,7 +42,9 @@ static void side_car(struct scene *sc, const struct side *s, const struct vehicl
     double R1 = veh->front.tyre_radius, R2 = veh->rear.tyre_radius;
     double xf = veh->a1, xr = -veh->a2, over = 0.75 * fmax(R1, R2) / 0.3;
     scene_road(sc, sv(s, xr - over - 0.25, 0), sv(s, xf + over + 0.25, 0), 2.6);
-    double zb = 0.55 * R1, zt = 4.4 * R1; /* sill and roof, from the tyre radius */
+    /* sill and roof, from the tyre radius; the sill near the wheel centres leaves
+     * room under it for the labels of the points on the no-roll axis */
+    double zb = 0.8 * R1, zt = 4.4 * R1;
     struct vec2 body[8] = {
         sv(s, xr - over, zb),          sv(s, xf + over, zb),
         sv(s, xf + over, zb + 1.6 * R1), sv(s, xf - 0.15 * (xf - xr), zb + 2.0 * R1),
@@ -93,21 +95,25 @@ static enum rb_status build_9_1(const struct vehicle *veh, const double *val, st
                 SCENE_ANCHOR_NE);
     scene_point(sc, ROLE_POINT, sv(&s, vp.Q2.x, vp.Q2.z), "<i>Q</i><sub>2</sub>",
                 SCENE_ANCHOR_NW);
-    scene_point(sc, ROLE_POINT, sv(&s, vp.M.x, vp.M.z), "<i>Q</i>", SCENE_ANCHOR_NW);
+    /* Q's label above the no-roll axis on the side where the axis falls away,
+     * clear of both it and G's vertical */
+    scene_point(sc, ROLE_POINT, sv(&s, vp.M.x, vp.M.z), "<i>Q</i>",
+                vp.Q2.z > vp.Q1.z ? SCENE_ANCHOR_NE : SCENE_ANCHOR_NW);
     scene_line(sc, SCENE_CENTRE, ROLE_AXIS, sv(&s, 0, -0.08), sv(&s, 0, vp.G.z + 0.25));
     char t[64];
     double ztop = 4.4 * veh->front.tyre_radius + 0.12;
-    small(scene_dimension(sc, sv(&s, 0, ztop), sv(&s, veh->a1, ztop), 0, "<i>a</i><sub>1</sub>"));
-    small(scene_dimension(sc, sv(&s, -veh->a2, ztop), sv(&s, 0, ztop), 0, "<i>a</i><sub>2</sub>"));
+    /* dimension symbols at the size of the point names (numbers would be small) */
+    scene_dimension(sc, sv(&s, 0, ztop), sv(&s, veh->a1, ztop), 0, "<i>a</i><sub>1</sub>");
+    scene_dimension(sc, sv(&s, -veh->a2, ztop), sv(&s, 0, ztop), 0, "<i>a</i><sub>2</sub>");
     /* heights: h and d left of G's vertical, q1 and q2 outside the axles */
-    small(scene_dimension(sc, sv(&s, 0, vp.G.z), sv(&s, 0, 0), -9, "<i>h</i>"));
-    small(scene_dimension(sc, sv(&s, 0, 0), sv(&s, 0, vp.d), -6, "<i>d</i>"));
+    scene_dimension(sc, sv(&s, 0, vp.G.z), sv(&s, 0, 0), -9, "<i>h</i>");
+    scene_dimension(sc, sv(&s, 0, 0), sv(&s, 0, vp.d), -6, "<i>d</i>");
     /* q1 ahead of the front wheel, q2 behind the rear one: outside the tyres */
     double R1 = veh->front.tyre_radius, R2 = veh->rear.tyre_radius;
-    small(scene_dimension(sc, sv(&s, vp.Q1.x, 0), sv(&s, vp.Q1.x, vp.Q1.z),
-                          -(R1 + 0.12) * s.scale, "<i>q</i><sub>1</sub>"));
-    small(scene_dimension(sc, sv(&s, vp.Q2.x, 0), sv(&s, vp.Q2.x, vp.Q2.z),
-                          (R2 + 0.12) * s.scale, "<i>q</i><sub>2</sub>"));
+    scene_dimension(sc, sv(&s, vp.Q1.x, 0), sv(&s, vp.Q1.x, vp.Q1.z), -(R1 + 0.12) * s.scale,
+                    "<i>q</i><sub>1</sub>");
+    scene_dimension(sc, sv(&s, vp.Q2.x, 0), sv(&s, vp.Q2.x, vp.Q2.z), (R2 + 0.12) * s.scale,
+                    "<i>q</i><sub>2</sub>");
     fig_tag_panel(sc, 0, "(a)");
     struct fig_bbox ba = fig_items_bbox(sc, 0);
 
@@ -134,7 +140,7 @@ static enum rb_status build_9_1(const struct vehicle *veh, const double *val, st
     scene_line(sc, SCENE_CENTRE, ROLE_AXIS, fig_fv(&v, M), fig_fv(&v, top));
     scene_point(sc, ROLE_POINT, fig_fv(&v, G), "<i>G</i>", SCENE_ANCHOR_W);
     scene_point(sc, ROLE_POINT, fig_fv(&v, M), "<i>M</i>", SCENE_ANCHOR_SE);
-    small(scene_dimension(sc, fig_fv(&v, M), fig_fv(&v, G), -7, "<i>h</i> − <i>d</i>"));
+    scene_dimension(sc, fig_fv(&v, M), fig_fv(&v, G), -7, "<i>h</i> − <i>d</i>");
     scene_angle(sc, ROLE_DIMENSION, fig_fv(&v, M), 1.15 * vp.H * v.scale, M_PI / 2,
                 M_PI / 2 + phi, "<i>φ</i>");
     fig_contacts(sc, &v, &p, ROLE_POINT);
@@ -162,6 +168,8 @@ const struct fig_def fig_def_9_1 = {
 };
 
 /* --- Fig. 9.8 ------------------------------------------------------------ */
+
+#define REAR ROLE_PLOT_1 /* the rear axle's colour in the front view */
 
 static const struct fig_param_spec p_9_8[] = {
     {"phi", FIGP_NUMBER, 8, -15, 15, 1, "deg", NULL, "roll angle φ"},
@@ -209,9 +217,17 @@ static enum rb_status build_9_8(const struct vehicle *car, const double *val, st
     size_t first_b = sc->nitems;
     fig_road(sc, &v, -half, half);
     size_t first = sc->nitems;
-    fig_draw_axle(sc, &v, &veh->rear, &pr, true); /* the rear axle, behind: dashed */
-    for (size_t i = first; i < sc->nitems; i++)
-        sc->items[i].role = ROLE_REFERENCE;
+    /* the rear axle, behind: thin and in the first plot colour, unfilled, so that it
+     * reads through the front one (dashed grey means the unrolled pose elsewhere) */
+    fig_draw_axle(sc, &v, &veh->rear, &pr, false);
+    for (size_t i = first; i < sc->nitems; i++) {
+        struct scene_item *it = &sc->items[i];
+        it->role = REAR;
+        if (it->style == SCENE_THICK)
+            it->style = SCENE_THIN;
+        if (it->kind != SCENE_POINT)
+            it->filled = false;
+    }
     fig_draw_axle(sc, &v, &veh->front, &pf, false);
     struct point2 M1 = axle_body_to_road(&pf, (struct point2){0, vp.q1});
     struct point2 M2 = axle_body_to_road(&pr, (struct point2){0, vp.q2});
@@ -219,10 +235,10 @@ static enum rb_status build_9_8(const struct vehicle *car, const double *val, st
     scene_line(sc, SCENE_CENTRE, ROLE_AXIS, fig_fv(&v, (struct point2){M.y, -0.05}),
                fig_fv(&v, (struct point2){M.y, vp.G.z + 0.2}));
     scene_point(sc, ROLE_POINT, fig_fv(&v, M1), "<i>M</i><sub>1</sub>", SCENE_ANCHOR_E);
-    scene_point(sc, ROLE_POINT, fig_fv(&v, M2), "<i>M</i><sub>2</sub>", SCENE_ANCHOR_W);
+    scene_point(sc, REAR, fig_fv(&v, M2), "<i>M</i><sub>2</sub>", SCENE_ANCHOR_NW);
     scene_point(sc, ROLE_HIGHLIGHT, fig_fv(&v, M), "<i>M</i>", SCENE_ANCHOR_NE);
     fig_contacts(sc, &v, &pf, ROLE_POINT);
-    fig_contacts(sc, &v, &pr, ROLE_REFERENCE);
+    fig_contacts(sc, &v, &pr, REAR);
     /* the middles of the two tracks: they slide apart as the body rolls */
     double mf = (pf.wheel[0].contact.y + pf.wheel[1].contact.y) / 2;
     double mr = (pr.wheel[0].contact.y + pr.wheel[1].contact.y) / 2;
@@ -231,7 +247,7 @@ static enum rb_status build_9_8(const struct vehicle *car, const double *val, st
              fabs(mf - mr) * 1000);
     scene_line(sc, SCENE_THIN, ROLE_DIMENSION, fig_fv(&v, (struct point2){mf, 0}),
                fig_fv(&v, (struct point2){mf, -0.12}));
-    scene_line(sc, SCENE_THIN, ROLE_REFERENCE, fig_fv(&v, (struct point2){mr, 0}),
+    scene_line(sc, SCENE_THIN, REAR, fig_fv(&v, (struct point2){mr, 0}),
                fig_fv(&v, (struct point2){mr, -0.12}));
     small(scene_text(sc, ROLE_TEXT, fig_fv(&v, (struct point2){(mf + mr) / 2, -0.14}),
                      t, SCENE_ANCHOR_S));
@@ -240,7 +256,7 @@ static enum rb_status build_9_8(const struct vehicle *car, const double *val, st
     struct fig_bbox bb = fig_items_bbox(sc, first_b);
     fig_tag_panel(sc, first_b, "(b)");
     small(scene_text(sc, ROLE_TEXT, (struct vec2){bb.x1, bb.y1 + 2},
-                     "front axle thick, rear axle dashed", SCENE_ANCHOR_NW));
+                     "front axle thick black, rear axle thin blue", SCENE_ANCHOR_NW));
     fig_fit(sc, 6);
     return scene_ok(sc) ? RB_OK : RB_ENOMEM;
 }
@@ -250,7 +266,7 @@ const struct fig_def fig_def_9_8 = {
     .title = "Roll without a roll axis: the vehicle invariant point",
     .caption = "Side view: the track invariant points M1 and M2 at different heights, and the "
                "vehicle invariant point M on the line between them, below G. Front view: "
-               "front axle (thick) and rear axle (dashed) of the rolled body; the two tracks "
+               "front axle (thick, black) and rear axle (thin, blue) of the rolled body; the two tracks "
                "slide sideways relative to each other, while M stays central. The rear axle is "
                "a swing arm by default (rear=vehicle draws the car's own): the built-in car has "
                "M1 and M2 at almost the same height, so M1, M2 and M would nearly coincide and "

@@ -111,8 +111,12 @@ enum rb_status plot_draw(struct scene *sc, struct vec2 origin, double w, double 
                    (struct vec2){origin.x + TICK, py});
         tick_text(buf, sizeof buf, v, ys);
         widest = fmax(widest, (double)strlen(buf));
+        /* the lowest number would sit on the first x number at the corner: it goes
+         * up beside the tick instead of level with it */
+        bool corner = spec->x_tick_labels && v == y0;
         struct scene_item *it =
-            scene_text(sc, ROLE_TEXT, (struct vec2){origin.x - 0.8, py}, buf, SCENE_ANCHOR_W);
+            scene_text(sc, ROLE_TEXT, (struct vec2){origin.x - 0.8, py}, buf,
+                       corner ? SCENE_ANCHOR_NW : SCENE_ANCHOR_W);
         if (it)
             it->text_size = NUM_PT;
     }

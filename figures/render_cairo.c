@@ -400,6 +400,13 @@ static void draw_item_text(const struct page *pg, const struct scene_item *it)
             return;
         double lx = -dy / len, ly = dx / len, off = it->r, sg = off >= 0 ? 1 : -1;
         struct vec2 m = {(p[0].x + p[1].x) / 2 + off * lx, (p[0].y + p[1].y) / 2 + off * ly};
+        if (len < 2.5 * ARROW_LEN) {
+            /* arrows outside (draw_dimension): the text goes beside the tail beyond
+             * the second end, not squeezed between two lines a hair apart */
+            double along = len / 2 + (ARROW_LEN + 2.0) / 2 + 0.5;
+            m.x += along * dx / len;
+            m.y += along * dy / len;
+        }
         draw_text_dir(pg, m, sg * lx, sg * ly, 0.8, it->text, size, ROLE_TEXT);
         break;
     }

@@ -22,6 +22,7 @@
 #include <sys/stat.h>
 #include <cmocka.h>
 
+#include "fixtures.h"
 #include "harness.h"
 #include "pty.h"
 
@@ -72,18 +73,11 @@ static struct pty_term *start(struct fixture *f, const char *const *args, int co
     return t;
 }
 
-static void dump(const struct pty_term *t)
-{
-    char *s = pty_screen(t);
-    fprintf(stderr, "---- screen ----\n%s\n----------------\n", s ? s : "");
-    free(s);
-}
-
 static void expect(struct pty_term *t, const char *text)
 {
     if (!pty_wait_text(t, text, WAIT)) {
         fprintf(stderr, "expected on screen: '%s' (exit status %d)\n", text, pty_wait_exit(t, 0));
-        dump(t);
+        tui_dump(t);
         fail();
     }
 }
@@ -103,7 +97,7 @@ static void expect_alive_and_drawn(struct pty_term *t)
     }
     if (!drawn || pty_wait_exit(t, 0) != -1) {
         fprintf(stderr, "after the storm: %s\n", drawn ? "the program ended" : "a blank screen");
-        dump(t);
+        tui_dump(t);
     }
     assert_true(drawn);
     assert_int_equal(pty_wait_exit(t, 0), -1);
@@ -127,7 +121,7 @@ static void expect_clean_end(struct pty_term *t, int status, int want_sig)
 {
     if (status != (want_sig ? 128 + want_sig : 0)) {
         fprintf(stderr, "exit status %d, expected %d\n", status, want_sig ? 128 + want_sig : 0);
-        dump(t);
+        tui_dump(t);
     }
     assert_int_equal(status, want_sig ? 128 + want_sig : 0);
     assert_false(pty_altscreen(t));
@@ -149,7 +143,7 @@ static void quit_after_abuse(struct pty_term *t)
     int st = pty_wait_exit(t, WAIT);
     if (st < 0) {
         fprintf(stderr, "Q did not quit\n");
-        dump(t);
+        tui_dump(t);
         pty_kill(t, SIGTERM);
         st = pty_wait_exit(t, WAIT);
     }

@@ -18,6 +18,7 @@
 
 #include "dynamics.h"
 #include "exercise.h"
+#include "fixtures.h"
 #include "lesson.h"
 #include "live.h"
 #include "measure.h"
@@ -27,38 +28,14 @@
 
 #define DEG (M_PI / 180.0)
 
-static struct lesson_set set;
-
-static int load(void **state)
-{
-    (void)state;
-    char err[512] = "";
-    enum rb_status st = lesson_set_load(NULL, &set, err, sizeof err);
-    if (st)
-        fprintf(stderr, "%s\n", err);
-    return st == RB_OK ? 0 : -1;
-}
-
-static int unload(void **state)
-{
-    (void)state;
-    lesson_set_free(&set);
-    return 0;
-}
-
 static const struct lesson *lesson_named(const char *name)
 {
-    int i = lesson_set_find(&set, name);
-    assert_true(i >= 0);
-    return &set.lessons[i];
+    return shipped_lesson(name);
 }
 
 static const struct lesson_question *question(const char *lesson, size_t step)
 {
-    const struct lesson *l = lesson_named(lesson);
-    assert_true(step < l->nsteps);
-    assert_int_not_equal(l->steps[step].question.kind, LESSON_Q_NONE);
-    return &l->steps[step].question;
+    return shipped_question(lesson, step);
 }
 
 /* --- the shipped lessons -------------------------------------------------- */
@@ -66,12 +43,12 @@ static const struct lesson_question *question(const char *lesson, size_t step)
 static void test_shipped_lessons_load(void **state)
 {
     (void)state;
-    assert_true(set.n >= 3);
-    assert_true(lesson_set_find(&set, "roll-dynamics") >= 0);
-    assert_true(lesson_set_find(&set, "exercise-camber") >= 0);
-    for (size_t i = 0; i < set.n; i++) {
-        const struct lesson *l = &set.lessons[i];
-        assert_true(i == 0 || l->number > set.lessons[i - 1].number);
+    assert_true(shipped.n >= 3);
+    assert_true(lesson_set_find(&shipped, "roll-dynamics") >= 0);
+    assert_true(lesson_set_find(&shipped, "exercise-camber") >= 0);
+    for (size_t i = 0; i < shipped.n; i++) {
+        const struct lesson *l = &shipped.lessons[i];
+        assert_true(i == 0 || l->number > shipped.lessons[i - 1].number);
         assert_true(l->nsteps >= 4);
         int questions = 0, adjustable = 0;
         for (size_t s = 0; s < l->nsteps; s++) {
@@ -83,10 +60,10 @@ static void test_shipped_lessons_load(void **state)
         assert_true(questions >= 2);
         assert_true(adjustable >= 1);
     }
-    assert_int_equal(lesson_set_find(&set, "1"), lesson_set_find(&set, "yaw-pitch-roll"));
-    assert_int_equal(lesson_set_find(&set, "commuting"), 1);
-    assert_int_equal(lesson_set_find(&set, "9"), -1);
-    assert_int_equal(lesson_set_find(&set, "nosuch"), -1);
+    assert_int_equal(lesson_set_find(&shipped, "1"), lesson_set_find(&shipped, "yaw-pitch-roll"));
+    assert_int_equal(lesson_set_find(&shipped, "commuting"), 1);
+    assert_int_equal(lesson_set_find(&shipped, "9"), -1);
+    assert_int_equal(lesson_set_find(&shipped, "nosuch"), -1);
 }
 
 static void test_source_folder_matches_embedded(void **state)
@@ -95,10 +72,10 @@ static void test_source_folder_matches_embedded(void **state)
     struct lesson_set dir;
     char err[512] = "";
     assert_int_equal(lesson_set_load(ROLLAB_SRCDIR "/lessons", &dir, err, sizeof err), RB_OK);
-    assert_int_equal(dir.n, set.n);
+    assert_int_equal(dir.n, shipped.n);
     for (size_t i = 0; i < dir.n; i++) {
-        assert_string_equal(dir.lessons[i].name, set.lessons[i].name);
-        assert_int_equal(dir.lessons[i].nsteps, set.lessons[i].nsteps);
+        assert_string_equal(dir.lessons[i].name, shipped.lessons[i].name);
+        assert_int_equal(dir.lessons[i].nsteps, shipped.lessons[i].nsteps);
     }
     lesson_set_free(&dir);
     assert_int_not_equal(lesson_set_load("/nonexistent-dir", &dir, err, sizeof err), RB_OK);
@@ -617,9 +594,9 @@ static void test_readouts(void **state)
     assert_int_not_equal(readout_parse("matrix", "3x1", &ro, why, sizeof why), RB_OK);
     assert_int_not_equal(readout_parse("pqr", "321", &ro, why, sizeof why), RB_OK);
     /* every readout formats within its line budget for every shipped step */
-    for (size_t i = 0; i < set.n; i++)
-        for (size_t s = 0; s < set.lessons[i].nsteps; s++) {
-            const struct lesson_step *st = &set.lessons[i].steps[s];
+    for (size_t i = 0; i < shipped.n; i++)
+        for (size_t s = 0; s < shipped.lessons[i].nsteps; s++) {
+            const struct lesson_step *st = &shipped.lessons[i].steps[s];
             for (size_t k = 0; k < st->nreadouts; k++) {
                 readout_format(&st->readouts[k], st->scene, st->values, true, &t);
                 assert_true(t.nlines > 0 && t.nlines <= READOUT_MAX_LINES);
@@ -644,5 +621,5 @@ int main(void)
         cmocka_unit_test(test_markup),
         cmocka_unit_test(test_readouts),
     };
-    return cmocka_run_group_tests(tests, load, unload);
+    return cmocka_run_group_tests(tests, shipped_load, shipped_unload);
 }

@@ -22,6 +22,7 @@
 #include <cmocka.h>
 
 #include "axle.h"
+#include "fixtures.h"
 #include "harness.h"
 #include "lesson.h"
 #include "pty.h"
@@ -33,38 +34,14 @@
 #define DEG (M_PI / 180.0)
 #define WAIT 5000 /* ms: an upper bound on a loaded machine, not a timing test */
 
-static struct lesson_set set;
-
-static int load(void **state)
-{
-    (void)state;
-    char err[512] = "";
-    enum rb_status st = lesson_set_load(NULL, &set, err, sizeof err);
-    if (st)
-        fprintf(stderr, "%s\n", err);
-    return st == RB_OK ? 0 : -1;
-}
-
-static int unload(void **state)
-{
-    (void)state;
-    lesson_set_free(&set);
-    return 0;
-}
-
 static const struct lesson *lesson_named(const char *name)
 {
-    int i = lesson_set_find(&set, name);
-    assert_true(i >= 0);
-    return &set.lessons[i];
+    return shipped_lesson(name);
 }
 
 static const struct lesson_question *question(const char *lesson, size_t step)
 {
-    const struct lesson *l = lesson_named(lesson);
-    assert_true(step < l->nsteps);
-    assert_int_not_equal(l->steps[step].question.kind, LESSON_Q_NONE);
-    return &l->steps[step].question;
+    return shipped_question(lesson, step);
 }
 
 /* A number question's answer against a value computed here, in its own unit. */
@@ -530,47 +507,13 @@ static void test_scenes_build(void **state)
 
 /* --- in a pseudo-terminal ------------------------------------------------------------ */
 
-struct fixture {
-    char *dir;
-    char xdg[4200];
-};
-
-static int pty_setup(void **state)
-{
-    struct fixture *f = calloc(1, sizeof *f);
-    f->dir = make_temp_dir();
-    snprintf(f->xdg, sizeof f->xdg, "XDG_STATE_HOME=%s", f->dir);
-    *state = f;
-    return 0;
-}
-
-static int pty_teardown(void **state)
-{
-    struct fixture *f = *state;
-    rm_rf(f->dir);
-    free(f->dir);
-    free(f);
-    return 0;
-}
-
-static void dump(const struct pty_term *t)
-{
-    char *s = pty_screen(t);
-    fprintf(stderr, "---- screen ----\n%s----------------\n", s ? s : "");
-    free(s);
-}
-
 static void expect_screen(struct pty_term *t, const char *text)
 {
-    if (!pty_wait_text(t, text, WAIT)) {
-        fprintf(stderr, "expected on screen: '%s'\n", text);
-        dump(t);
-        fail();
-    }
+    tui_expect(t, text, WAIT);
 }
 
 /* Open lesson N, check the live numbers follow a key, step to the end, quit. */
-static void play(struct fixture *f, const char *number, const char *first, const char *key,
+static void play(struct tui_fixture *f, const char *number, const char *first, const char *key,
                  const char *before, const char *after, int cols, int rows)
 {
     const char *const args[] = {"lessons", number, NULL};
@@ -581,7 +524,7 @@ static void play(struct fixture *f, const char *number, const char *first, const
     expect_screen(t, before);
     pty_send(t, key);
     expect_screen(t, after);
-    const struct lesson *l = &set.lessons[lesson_set_find(&set, number)];
+    const struct lesson *l = &shipped.lessons[lesson_set_find(&shipped, number)];
     char last[32];
     snprintf(last, sizeof last, "step %zu of %zu", l->nsteps, l->nsteps);
     for (size_t i = 1; i < l->nsteps; i++) {
@@ -602,7 +545,7 @@ static void play(struct fixture *f, const char *number, const char *first, const
 
 static void test_pty_lessons(void **state)
 {
-    struct fixture *f = *state;
+    struct tui_fixture *f = *state;
     /* lesson 4, step 1: the layout key turns the swing arm (q 358.8 mm) into the
      * MacPherson strut (64.4 mm); lesson 5: a lift step of 5 mm moves Q_z from
      * -191.0 to -238.7 mm (-z/phi); lesson 6: the rear layout key from swing arm
@@ -634,7 +577,7 @@ int main(void)
         cmocka_unit_test(test_readout_jacking),
         cmocka_unit_test(test_readout_vip),
         cmocka_unit_test(test_scenes_build),
-        cmocka_unit_test_setup_teardown(test_pty_lessons, pty_setup, pty_teardown),
+        cmocka_unit_test_setup_teardown(test_pty_lessons, tui_fixture_setup, tui_fixture_teardown),
     };
-    return cmocka_run_group_tests(tests, load, unload);
+    return cmocka_run_group_tests(tests, shipped_load, shipped_unload);
 }

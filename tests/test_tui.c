@@ -17,6 +17,7 @@
 
 #include <cmocka.h>
 
+#include "fixtures.h"
 #include "harness.h"
 #include "pty.h"
 
@@ -26,30 +27,7 @@
 #define KEY_RIGHT "\x1bOC"
 #define KEY_LEFT "\x1bOD"
 
-struct fixture {
-    char *dir;
-    char xdg[4200];
-};
-
-static int setup(void **state)
-{
-    struct fixture *f = calloc(1, sizeof *f);
-    f->dir = make_temp_dir();
-    snprintf(f->xdg, sizeof f->xdg, "XDG_STATE_HOME=%s", f->dir);
-    *state = f;
-    return 0;
-}
-
-static int teardown(void **state)
-{
-    struct fixture *f = *state;
-    rm_rf(f->dir);
-    free(f->dir);
-    free(f);
-    return 0;
-}
-
-static struct pty_term *start(struct fixture *f, const char *const *args, const char *lang,
+static struct pty_term *start(struct tui_fixture *f, const char *const *args, const char *lang,
                               int cols, int rows)
 {
     static char lc[64];
@@ -62,20 +40,9 @@ static struct pty_term *start(struct fixture *f, const char *const *args, const 
     return t;
 }
 
-static void dump(const struct pty_term *t)
-{
-    char *s = pty_screen(t);
-    fprintf(stderr, "---- screen ----\n%s----------------\n", s ? s : "");
-    free(s);
-}
-
 static void expect(struct pty_term *t, const char *text)
 {
-    if (!pty_wait_text(t, text, WAIT)) {
-        fprintf(stderr, "expected on screen: '%s'\n", text);
-        dump(t);
-        fail();
-    }
+    tui_expect(t, text, WAIT);
 }
 
 static void expect_not(struct pty_term *t, const char *text)
@@ -83,7 +50,7 @@ static void expect_not(struct pty_term *t, const char *text)
     pty_settle(t, 100, WAIT);
     if (pty_has(t, text)) {
         fprintf(stderr, "not expected on screen: '%s'\n", text);
-        dump(t);
+        tui_dump(t);
         fail();
     }
 }
@@ -99,7 +66,7 @@ static int quit_all(struct pty_term *t)
 
 static void test_menu(void **state)
 {
-    struct fixture *f = *state;
+    struct tui_fixture *f = *state;
     struct pty_term *t = start(f, NULL, "C.UTF-8", 120, 40);
     expect(t, "Handling with Roll Motion: lessons");
     expect(t, "Yaw, pitch and roll");
@@ -114,7 +81,7 @@ static void test_menu(void **state)
 
 static void test_lesson_steps_and_live_matrix(void **state)
 {
-    struct fixture *f = *state;
+    struct tui_fixture *f = *state;
     struct pty_term *t = start(f, NULL, "C.UTF-8", 120, 40);
     expect(t, "Yaw, pitch and roll");
     pty_send(t, "\r");
@@ -152,7 +119,7 @@ static void test_lesson_steps_and_live_matrix(void **state)
 
 static void test_answer_right_and_wrong(void **state)
 {
-    struct fixture *f = *state;
+    struct tui_fixture *f = *state;
     const char *args[] = {"lessons", "1", NULL};
     struct pty_term *t = start(f, args, "C.UTF-8", 120, 40);
     expect(t, "step 1 of 6");
@@ -200,7 +167,7 @@ static void test_answer_right_and_wrong(void **state)
 
 static void test_help_from_table(void **state)
 {
-    struct fixture *f = *state;
+    struct tui_fixture *f = *state;
     const char *args[] = {"lessons", "2", NULL};
     struct pty_term *t = start(f, args, "C.UTF-8", 120, 40);
     expect(t, "Lesson 2: Finite rotations do not commute");
@@ -220,7 +187,7 @@ static void test_help_from_table(void **state)
 
 static void test_resize_small_and_back(void **state)
 {
-    struct fixture *f = *state;
+    struct tui_fixture *f = *state;
     const char *args[] = {"lessons", "1", NULL};
     struct pty_term *t = start(f, args, "C.UTF-8", 120, 40);
     expect(t, "step 1 of 6");
@@ -238,7 +205,7 @@ static void test_resize_small_and_back(void **state)
 
 static void test_quit_restores_terminal(void **state)
 {
-    struct fixture *f = *state;
+    struct tui_fixture *f = *state;
     struct pty_term *t = start(f, NULL, "C.UTF-8", 100, 30);
     expect(t, "Yaw, pitch and roll");
     assert_true(pty_altscreen(t));
@@ -260,7 +227,7 @@ static void test_quit_restores_terminal(void **state)
 
 static void test_signal_restores_terminal(void **state)
 {
-    struct fixture *f = *state;
+    struct tui_fixture *f = *state;
     const int sigs[] = {SIGTERM, SIGINT, SIGHUP};
     for (size_t i = 0; i < 3; i++) {
         const char *args[] = {"lessons", "3", NULL};
@@ -278,7 +245,7 @@ static void test_signal_restores_terminal(void **state)
 
 static void test_no_color(void **state)
 {
-    struct fixture *f = *state;
+    struct tui_fixture *f = *state;
     const char *args[] = {"lessons", "1", NULL};
     struct pty_term *t = start(f, args, "C.UTF-8", 120, 40);
     expect(t, "step 1 of 6");
@@ -299,7 +266,7 @@ static void test_no_color(void **state)
 
 static void test_ascii_locale(void **state)
 {
-    struct fixture *f = *state;
+    struct tui_fixture *f = *state;
     const char *args[] = {"lessons", "1", NULL};
     struct pty_term *t = start(f, args, "C", 120, 40);
     expect(t, "step 1 of 6");
@@ -337,7 +304,7 @@ static void test_not_a_terminal(void **state)
 
 static void test_dumb_terminal(void **state)
 {
-    struct fixture *f = *state;
+    struct tui_fixture *f = *state;
     const char *env[] = {f->xdg, "TERM=dumb", NULL};
     const char *args[] = {"lessons", NULL};
     struct pty_term *t = pty_open(args, env, 200, 24);
@@ -350,7 +317,7 @@ static void test_dumb_terminal(void **state)
 
 static void test_corrupt_progress_replaced(void **state)
 {
-    struct fixture *f = *state;
+    struct tui_fixture *f = *state;
     char path[4300], dir[4200];
     snprintf(dir, sizeof dir, "%s/rollab", f->dir);
     snprintf(path, sizeof path, "%s/progress", dir);
@@ -376,7 +343,7 @@ static void test_corrupt_progress_replaced(void **state)
 
 static void test_bad_lessons_dir(void **state)
 {
-    struct fixture *f = *state;
+    struct tui_fixture *f = *state;
     char file[4200], env_dir[4300];
     snprintf(file, sizeof file, "%s/01-bad.lesson", f->dir);
     assert_int_equal(write_file(file, "lesson 1 bad\ntitle Bad\nstep One\nscene nosuch\n"), 0);
@@ -413,7 +380,7 @@ static void test_cli_help_and_unknown(void **state)
 
 static void test_small_terminal_layout(void **state)
 {
-    struct fixture *f = *state;
+    struct tui_fixture *f = *state;
     const char *args[] = {"lessons", "3", NULL};
     struct pty_term *t = start(f, args, "C.UTF-8", 80, 24);
     expect(t, "step 1 of 5");
@@ -430,21 +397,21 @@ static void test_small_terminal_layout(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test_setup_teardown(test_menu, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_lesson_steps_and_live_matrix, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_answer_right_and_wrong, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_help_from_table, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_resize_small_and_back, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_quit_restores_terminal, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_signal_restores_terminal, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_no_color, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_ascii_locale, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_not_a_terminal, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_dumb_terminal, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_corrupt_progress_replaced, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_bad_lessons_dir, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_cli_help_and_unknown, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_small_terminal_layout, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_menu, tui_fixture_setup, tui_fixture_teardown),
+        cmocka_unit_test_setup_teardown(test_lesson_steps_and_live_matrix, tui_fixture_setup, tui_fixture_teardown),
+        cmocka_unit_test_setup_teardown(test_answer_right_and_wrong, tui_fixture_setup, tui_fixture_teardown),
+        cmocka_unit_test_setup_teardown(test_help_from_table, tui_fixture_setup, tui_fixture_teardown),
+        cmocka_unit_test_setup_teardown(test_resize_small_and_back, tui_fixture_setup, tui_fixture_teardown),
+        cmocka_unit_test_setup_teardown(test_quit_restores_terminal, tui_fixture_setup, tui_fixture_teardown),
+        cmocka_unit_test_setup_teardown(test_signal_restores_terminal, tui_fixture_setup, tui_fixture_teardown),
+        cmocka_unit_test_setup_teardown(test_no_color, tui_fixture_setup, tui_fixture_teardown),
+        cmocka_unit_test_setup_teardown(test_ascii_locale, tui_fixture_setup, tui_fixture_teardown),
+        cmocka_unit_test_setup_teardown(test_not_a_terminal, tui_fixture_setup, tui_fixture_teardown),
+        cmocka_unit_test_setup_teardown(test_dumb_terminal, tui_fixture_setup, tui_fixture_teardown),
+        cmocka_unit_test_setup_teardown(test_corrupt_progress_replaced, tui_fixture_setup, tui_fixture_teardown),
+        cmocka_unit_test_setup_teardown(test_bad_lessons_dir, tui_fixture_setup, tui_fixture_teardown),
+        cmocka_unit_test_setup_teardown(test_cli_help_and_unknown, tui_fixture_setup, tui_fixture_teardown),
+        cmocka_unit_test_setup_teardown(test_small_terminal_layout, tui_fixture_setup, tui_fixture_teardown),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

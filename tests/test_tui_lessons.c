@@ -20,6 +20,7 @@
 
 #include "dynamics.h"
 #include "exercise.h"
+#include "fixtures.h"
 #include "harness.h"
 #include "pty.h"
 #include "vehicle.h"
@@ -27,30 +28,7 @@
 #define DEG (M_PI / 180.0)
 #define WAIT 8000 /* ms: an upper bound on a loaded machine, not a timing test */
 
-struct fixture {
-    char *dir;
-    char xdg[4200];
-};
-
-static int setup(void **state)
-{
-    struct fixture *f = calloc(1, sizeof *f);
-    f->dir = make_temp_dir();
-    snprintf(f->xdg, sizeof f->xdg, "XDG_STATE_HOME=%s", f->dir);
-    *state = f;
-    return 0;
-}
-
-static int teardown(void **state)
-{
-    struct fixture *f = *state;
-    rm_rf(f->dir);
-    free(f->dir);
-    free(f);
-    return 0;
-}
-
-static struct pty_term *start(struct fixture *f, const char *lesson, int cols, int rows)
+static struct pty_term *start(struct tui_fixture *f, const char *lesson, int cols, int rows)
 {
     const char *env[] = {f->xdg, "LC_ALL=C.UTF-8", "ROLLAB_LESSONS=", NULL};
     const char *args[] = {"lessons", lesson, NULL};
@@ -59,20 +37,9 @@ static struct pty_term *start(struct fixture *f, const char *lesson, int cols, i
     return t;
 }
 
-static void dump(const struct pty_term *t)
-{
-    char *s = pty_screen(t);
-    fprintf(stderr, "---- screen ----\n%s----------------\n", s ? s : "");
-    free(s);
-}
-
 static void expect(struct pty_term *t, const char *text)
 {
-    if (!pty_wait_text(t, text, WAIT)) {
-        fprintf(stderr, "expected on screen: '%s'\n", text);
-        dump(t);
-        fail();
-    }
+    tui_expect(t, text, WAIT);
 }
 
 static void send_n(struct pty_term *t, const char *key, int n)
@@ -119,7 +86,7 @@ static double number_after(const struct pty_term *t, const char *prefix, const c
         if (end != buf)
             return v;
     }
-    dump(t);
+    tui_dump(t);
     fail_msg("no number after '%s'", label);
     return NAN;
 }
@@ -137,7 +104,7 @@ static void steady(double speed_kmh, double delta_deg, struct dyn_steady *out)
 
 static void test_lesson7_live_run(void **state)
 {
-    struct fixture *f = *state;
+    struct tui_fixture *f = *state;
     struct pty_term *t = start(f, "7", 120, 40);
     expect(t, "Lesson 7: Equations of motion with roll");
     expect(t, "Step steer 1.0°, 100 km/h");
@@ -186,7 +153,7 @@ static void test_lesson7_live_run(void **state)
 
 static void test_lesson7_small_terminal(void **state)
 {
-    struct fixture *f = *state;
+    struct tui_fixture *f = *state;
     struct pty_term *t = start(f, "7", 80, 24);
     expect(t, "2 of 4 plots");
     expect(t, "? help");
@@ -220,7 +187,7 @@ static void cursor_to(struct pty_term *t, double y, double z)
 
 static void test_lesson8_ruler_and_answers(void **state)
 {
-    struct fixture *f = *state;
+    struct tui_fixture *f = *state;
     struct pty_term *t = start(f, "8", 120, 40);
     expect(t, "Lesson 8: Exercise 9.9.1");
     expect(t, "MacPherson strut");
@@ -244,7 +211,7 @@ static void test_lesson8_ruler_and_answers(void **state)
     double h = number_after(t, " Ruler:", "× ", 0);
     double d = number_after(t, " 1 to 2", "1 to 2", 0);
     if (fabs(d - fabs(sol.q)) > hypot(w, h)) {
-        dump(t);
+        tui_dump(t);
         fail_msg("ruler %g m, model q1 = %g m, one cell %g x %g m", d, sol.q, w, h);
     }
     /* b1: from the road under C up to C (beyond the broken view's gap) */
@@ -256,7 +223,7 @@ static void test_lesson8_ruler_and_answers(void **state)
     expect(t, "1 to 2");
     d = number_after(t, " 1 to 2", "1 to 2", 0);
     if (fabs(d - sol.b) > hypot(w, h)) {
-        dump(t);
+        tui_dump(t);
         fail_msg("ruler %g m, model b1 = %g m", d, sol.b);
     }
     /* the ratio of case 1, right */
@@ -300,7 +267,7 @@ static void test_lesson8_ruler_and_answers(void **state)
 
 static void test_lesson8_small_terminal(void **state)
 {
-    struct fixture *f = *state;
+    struct tui_fixture *f = *state;
     struct pty_term *t = start(f, "8", 80, 24);
     assert_int_equal(pty_send(t, "nm"), 0);
     expect(t, "cursor      y =");
@@ -315,10 +282,10 @@ static void test_lesson8_small_terminal(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test_setup_teardown(test_lesson7_live_run, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_lesson7_small_terminal, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_lesson8_ruler_and_answers, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_lesson8_small_terminal, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_lesson7_live_run, tui_fixture_setup, tui_fixture_teardown),
+        cmocka_unit_test_setup_teardown(test_lesson7_small_terminal, tui_fixture_setup, tui_fixture_teardown),
+        cmocka_unit_test_setup_teardown(test_lesson8_ruler_and_answers, tui_fixture_setup, tui_fixture_teardown),
+        cmocka_unit_test_setup_teardown(test_lesson8_small_terminal, tui_fixture_setup, tui_fixture_teardown),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,0 +1,79 @@
+#include "fixtures.h"
+
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <cmocka.h>
+
+#include "harness.h"
+
+struct lesson_set shipped;
+
+int shipped_load(void **state)
+{
+    (void)state;
+    char err[512] = "";
+    enum rb_status st = lesson_set_load(NULL, &shipped, err, sizeof err);
+    if (st)
+        fprintf(stderr, "%s\n", err);
+    return st == RB_OK ? 0 : -1;
+}
+
+int shipped_unload(void **state)
+{
+    (void)state;
+    lesson_set_free(&shipped);
+    return 0;
+}
+
+const struct lesson *shipped_lesson(const char *name)
+{
+    int i = lesson_set_find(&shipped, name);
+    assert_true(i >= 0);
+    return &shipped.lessons[i];
+}
+
+const struct lesson_question *shipped_question(const char *name, size_t step)
+{
+    const struct lesson *l = shipped_lesson(name);
+    assert_true(step < l->nsteps);
+    assert_int_not_equal(l->steps[step].question.kind, LESSON_Q_NONE);
+    return &l->steps[step].question;
+}
+
+int tui_fixture_setup(void **state)
+{
+    struct tui_fixture *f = calloc(1, sizeof *f);
+    if (!f || !(f->dir = make_temp_dir()))
+        return -1;
+    snprintf(f->xdg, sizeof f->xdg, "XDG_STATE_HOME=%s", f->dir);
+    *state = f;
+    return 0;
+}
+
+int tui_fixture_teardown(void **state)
+{
+    struct tui_fixture *f = *state;
+    rm_rf(f->dir);
+    free(f->dir);
+    free(f);
+    return 0;
+}
+
+void tui_dump(const struct pty_term *t)
+{
+    char *s = pty_screen(t);
+    fprintf(stderr, "---- screen ----\n%s----------------\n", s ? s : "");
+    free(s);
+}
+
+void tui_expect(struct pty_term *t, const char *text, int wait_ms)
+{
+    if (!pty_wait_text(t, text, wait_ms)) {
+        fprintf(stderr, "expected on screen: '%s'\n", text);
+        tui_dump(t);
+        fail();
+    }
+}
