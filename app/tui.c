@@ -782,6 +782,12 @@ int tui_run(struct lesson_set *set, int start_lesson)
     noecho();
     nonl();
     keypad(stdscr, TRUE);
+    /* Redraw by rewriting cells, never by inserting or deleting characters or lines:
+     * those edits are relative to the width the program believes in, and right
+     * after a resize the terminal may already be narrower (a terminal emulator
+     * that trusts them can misplace or, as libvterm 0.1.4 does, overrun). */
+    idlok(stdscr, FALSE);
+    idcok(stdscr, FALSE);
     set_escdelay(25);
     curs_set(0);
     /* the mouse only where the terminal reports one (terminfo kmous, or gpm);
