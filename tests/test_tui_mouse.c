@@ -292,6 +292,7 @@ static void test_ruler_click_marks_the_cell(void **state)
     /* a second click: the distance between the two marks */
     click(t, y0 + 4, x0 + 16);
     expect(t, "1 to 2");
+    pty_settle(t, 150, 2000); /* the row may be mid-redraw when its label shows */
     double d = number_after(t, " 1 to 2", "2      ");
     assert_true(fabs(d - 10 * w) <= 0.0011 + 10 * 0.0005);
     /* the title row and the divider are not the drawing: no third mark */
