@@ -199,6 +199,12 @@ void tui_lesson_open(struct app *a, int lesson);
 /* Recompute everything the lesson view draws (scene, canvas, text, readouts). */
 void tui_lesson_refresh(struct app *a);
 void tui_lesson_close(struct app *a);
+/* Shared by tui_lesson.c and tui_lesson_draw.c: the open lesson and step, a
+ * parameter key as a symbol ("phi_dot" -> φ̇), a value with its unit. */
+const struct lesson *tui_lesson_cur(const struct app *a);
+const struct lesson_step *tui_lesson_cur_step(const struct app *a);
+void tui_param_label(const char *key, bool unicode, char *buf, size_t size);
+void tui_value_text(double v, const char *unit, bool unicode, char *buf, size_t size);
 
 /* Live runs (app/tui_live.c). */
 /* True while the timer should tick fast (a live run is playing). */

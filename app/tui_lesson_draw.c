@@ -1,0 +1,251 @@
+/* tui_lesson_draw.c - drawing the lesson screen from the state tui_lesson.c keeps:
+ * header, text pane, scene pane with the step's parameters, live readouts, status
+ * line and footer.  Nothing here changes the state (STYLE.md: x_draw takes a
+ * const struct app). */
+#include "tui.h"
+
+#include <stdio.h>
+#include <string.h>
+
+#include "curses_compat.h"
+
+/* --- draw ---------------------------------------------------------------------------- */
+
+static void draw_header(const struct app *a)
+{
+    const struct lesson *l = tui_lesson_cur(a);
+    move(0, 0);
+    attrset(tui_ui_attr(a, UI_HEADER));
+    for (int i = 0; i < a->cols; i++)
+        addch(' ');
+    char title[256], line[320], right[64];
+    lesson_markup(l->title, a->unicode, title, sizeof title);
+    snprintf(line, sizeof line, "Lesson %d: %s", l->number, title);
+    snprintf(right, sizeof right, "step %d of %zu", a->step + 1, l->nsteps);
+    int rw = (int)strlen(right);
+    tui_put(0, 1, a->cols - rw - 3, line, tui_ui_attr(a, UI_HEADER), tui_ui_attr(a, UI_HEADER));
+    tui_put(0, a->cols - rw - 1, rw, right, tui_ui_attr(a, UI_HEADER), 0);
+}
+
+static int style_attr(const struct app *a, enum tline_style s)
+{
+    switch (s) {
+    case TL_TITLE: return tui_ui_attr(a, UI_TITLE);
+    case TL_HEAD: return A_BOLD | A_UNDERLINE;
+    case TL_HINT: return tui_ui_attr(a, UI_DIM);
+    case TL_GOOD: return tui_ui_attr(a, UI_GOOD);
+    case TL_BAD: return tui_ui_attr(a, UI_BAD);
+    case TL_CHOICE_SEL: return tui_ui_attr(a, UI_FOCUS);
+    default: return A_NORMAL;
+    }
+}
+
+static void draw_text(const struct app *a)
+{
+    const struct rect *r = &a->layout.text;
+    for (int i = 0; i < r->h && a->scroll + i < (int)a->ntlines; i++) {
+        const struct tline *t = &a->tlines[a->scroll + i];
+        int at = style_attr(a, t->style);
+        tui_put(r->y + i, r->x, r->w, t->text, at, at | A_BOLD);
+    }
+    /* the divider between text and scene, with a mark where there is more */
+    attrset(tui_ui_attr(a, UI_DIM));
+    for (int y = r->y; y < r->y + r->h; y++)
+        mvaddstr(y, r->x + r->w + 1, a->unicode ? "│" : "|");
+    attrset(A_NORMAL);
+    if (a->scroll > 0)
+        tui_put(r->y, r->x + r->w + 1, 1, a->unicode ? "▲" : "^", tui_ui_attr(a, UI_GOOD), 0);
+    if (a->scroll + r->h < (int)a->ntlines)
+        tui_put(r->y + r->h - 1, r->x + r->w + 1, 1, a->unicode ? "▼" : "v",
+                tui_ui_attr(a, UI_GOOD), 0);
+}
+
+static void draw_canvas(const struct app *a)
+{
+    const struct rect *r = &a->layout.scene;
+    const struct lesson_step *st = tui_lesson_cur_step(a);
+    char title[256];
+    snprintf(title, sizeof title, "%s%s%s", st->scene->book_figure ? st->scene->book_figure : "",
+             st->scene->book_figure ? ": " : "", st->scene->title);
+    if (st->has_live && a->live_ok) {
+        int n = snprintf(title, sizeof title, "Step steer %.1f%s, %.0f km/h",
+                         a->live_setup.steer_deg, a->unicode ? "°" : " deg",
+                         a->live_setup.speed_kmh);
+        if (a->live_shown < st->live.nplots && n > 0 && (size_t)n < sizeof title)
+            snprintf(title + n, sizeof title - (size_t)n, ": %zu of %zu plots (taller "
+                     "terminal: all)", a->live_shown, st->live.nplots);
+    } else if (st->measure && a->frames_ok) {
+        const struct measure_frame *f = &a->frames.f[a->panel];
+        snprintf(title, sizeof title, "%s case %d of %zu, scale 1:%g%s",
+                 st->scene->book_figure ? st->scene->book_figure : "Exercise 9.9.1",
+                 a->panel + 1, a->frames.n, 1000 / f->mm_per_m,
+                 a->measuring ? "" : ", m: ruler");
+    }
+    if (tui_text_width(title) > r->w && r->w > 1) { /* a narrow pane: cut, and say so */
+        int n = tui_put(r->y, r->x, r->w - 1, title, tui_ui_attr(a, UI_DIM), 0);
+        tui_put(r->y, r->x + n, 1, a->unicode ? "…" : "~", tui_ui_attr(a, UI_DIM), 0);
+    } else {
+        tui_put(r->y, r->x, r->w, title, tui_ui_attr(a, UI_DIM), 0);
+    }
+    if (a->scene_error[0]) {
+        tui_put(r->y + 2, r->x, r->w, a->scene_error, tui_ui_attr(a, UI_BAD), 0);
+        return;
+    }
+    const struct canvas *c = &a->canvas;
+    char run[4096];
+    for (int y = 0; y < c->rows; y++) {
+        int x = 0;
+        while (x < c->cols) {
+            int attr = tui_role_attr(a, canvas_role(c, x, y)) |
+                       (canvas_is_bold(c, x, y) ? A_BOLD : 0);
+            int x0 = x;
+            size_t n = 0;
+            /* one run of cells with the same attributes: one call to curses */
+            while (x < c->cols) {
+                int at = tui_role_attr(a, canvas_role(c, x, y)) |
+                         (canvas_is_bold(c, x, y) ? A_BOLD : 0);
+                char g[16];
+                canvas_glyph(c, x, y, g);
+                bool blank = g[0] == ' ' && !g[1];
+                if (at != attr && !blank)
+                    break;
+                size_t gl = strlen(g);
+                if (n + gl + 1 > sizeof run)
+                    break;
+                memcpy(run + n, g, gl);
+                n += gl;
+                x++;
+            }
+            run[n] = '\0';
+            attrset(attr);
+            mvaddstr(r->y + 1 + y, r->x + x0, run);
+        }
+    }
+    attrset(A_NORMAL);
+}
+
+static void draw_controls(const struct app *a)
+{
+    const struct rect *r = &a->layout.controls;
+    const struct lesson_step *st = tui_lesson_cur_step(a);
+    for (size_t i = 0; i < st->nadjust && (int)i < r->h; i++) {
+        const struct lesson_adjust *ad = &st->adjust[i];
+        const struct fig_param_spec *sp = &st->scene->params[ad->param];
+        char name[32], val[48], lo[48], hi[48], line[256], keys[32] = "";
+        tui_param_label(sp->key, a->unicode, name, sizeof name);
+        tui_value_text(a->values[ad->param], sp->unit, a->unicode, val, sizeof val);
+        tui_value_text(ad->min, "", a->unicode, lo, sizeof lo);
+        tui_value_text(ad->max, sp->unit, a->unicode, hi, sizeof hi);
+        if (ad->key_dec)
+            snprintf(keys, sizeof keys, "  keys %c %c", ad->key_dec, ad->key_inc);
+        bool focus = (int)i == a->focus;
+        int npad = 1 - tui_text_width(name), vpad = 7 - tui_text_width(val);
+        snprintf(line, sizeof line, "%s %s%*s = %*s%s   (%s to %s)%s",
+                 focus ? (a->unicode ? "▸" : ">") : " ", name, npad > 0 ? npad : 0, "",
+                 vpad > 0 ? vpad : 0, "", val, lo, hi, keys);
+        if (tui_text_width(line) > r->w) /* a narrow pane: the keys matter more than the range */
+            snprintf(line, sizeof line, "%s %s = %s%s", focus ? (a->unicode ? "▸" : ">") : " ",
+                     name, val, keys);
+        tui_put(r->y + (int)i, r->x, r->w, line, focus ? tui_ui_attr(a, UI_FOCUS) : (int)A_NORMAL, 0);
+    }
+}
+
+static void draw_readouts(const struct app *a)
+{
+    const struct rect *r = &a->layout.readouts;
+    if (!a->nreadouts || r->h <= 0)
+        return;
+    attrset(tui_ui_attr(a, UI_DIM));
+    move(r->y - 1, 0);
+    for (int i = 0; i < a->cols - 1; i++)
+        addstr(a->unicode ? "─" : "-");
+    attrset(A_NORMAL);
+    tui_put(r->y - 1, 2, 20, " live numbers ", tui_ui_attr(a, UI_DIM), 0);
+    int x = 0, y = 0, band_h = 0;
+    for (size_t i = 0; i < a->nreadouts; i++) {
+        const struct readout_text *t = &a->readouts[i];
+        if (x > 0 && x + t->width > r->w) {
+            y += band_h + 1;
+            x = 0;
+            band_h = 0;
+        }
+        for (int k = 0; k < t->nlines && y + k < r->h; k++)
+            tui_put(r->y + y + k, r->x + x, r->w - x, t->lines[k],
+                    k == 0 ? tui_ui_attr(a, UI_TITLE) : (int)A_NORMAL, 0);
+        x += t->width + 4;
+        if (t->nlines > band_h)
+            band_h = t->nlines;
+    }
+}
+
+static void draw_status(const struct app *a)
+{
+    const struct rect *r = &a->layout.status;
+    const struct lesson_question *q = &tui_lesson_cur_step(a)->question;
+    if (a->input_active && q->kind == LESSON_Q_NUMBER) {
+        char line[256];
+        snprintf(line, sizeof line, "Your answer%s%s%s: %s", q->unit[0] ? " (in " : "",
+                 q->unit, q->unit[0] ? ")" : "", a->input);
+        int w = tui_put(r->y, 1, r->w - 2, line, A_BOLD, A_BOLD);
+        tui_put(r->y, 1 + w, 1, "_", A_BLINK | A_BOLD, 0);
+        tui_put(r->y, 1 + w + 3, r->w - w - 5, "Enter checks, Esc cancels",
+                tui_ui_attr(a, UI_DIM), 0);
+    } else if (a->input_active) {
+        tui_put(r->y, 1, r->w - 2, "Choose with Up/Down or 1-9, then Enter; Esc cancels.", A_BOLD,
+                0);
+    } else if (a->status[0]) {
+        tui_put(r->y, 1, r->w - 2, a->status, tui_ui_attr(a, UI_BAD), 0);
+    } else if (a->scroll + a->layout.text.h < (int)a->ntlines) {
+        tui_put(r->y, 1, r->w - 2,
+                a->unicode ? "More text below: ↓ or j scrolls, PgDn a page."
+                           : "More text below: Down or j scrolls, PgDn a page.",
+                tui_ui_attr(a, UI_DIM), 0);
+    }
+}
+
+void tui_lesson_draw(const struct app *a)
+{
+    draw_header(a);
+    draw_text(a);
+    draw_canvas(a);
+    tui_measure_draw(a);
+    draw_controls(a);
+    draw_readouts(a);
+    draw_status(a);
+    const struct lesson_step *st = tui_lesson_cur_step(a);
+    bool q = st->question.kind != LESSON_Q_NONE;
+    const char *items[16];
+    size_t n = 0;
+    if (a->measuring) {
+        items[n++] = a->unicode ? "←↓↑→/hjkl move" : "arrows/hjkl move";
+        items[n++] = "Space mark";
+        items[n++] = "m/Esc done";
+        items[n++] = "Tab case";
+        items[n++] = "HJKL fast";
+        items[n++] = "u undo";
+        items[n++] = "x clear";
+        items[n++] = "? help";
+        items[n++] = "Q quit";
+    } else {
+        /* in order of importance: the ones that do not fit are in the help */
+        items[n++] = "n next";
+        items[n++] = "p back";
+        if (q)
+            items[n++] = "Enter answer";
+        if (st->measure)
+            items[n++] = "m ruler";
+        if (st->nadjust)
+            items[n++] = a->unicode ? "←→ change" : "-/+ change";
+        if (st->has_live)
+            items[n++] = "r rerun";
+        if (q && st->question.hint)
+            items[n++] = "h hint";
+        if (st->nadjust > 1)
+            items[n++] = "Tab which";
+        if (st->has_live)
+            items[n++] = "s pause";
+        items[n++] = "? help";
+        items[n++] = "q menu";
+    }
+    tui_footer_fit(a, items, n);
+}
