@@ -671,6 +671,25 @@ static void handle_mouse(struct app *a)
         tui_menu_mouse(a, kind, ev.y, ev.x);
 }
 
+/* The actions every view treats alike; true when act was one of them. */
+static bool common_action(struct app *a, enum action act)
+{
+    switch (act) {
+    case ACT_NONE: return true;
+    case ACT_QUIT: a->quit = true; return true;
+    case ACT_REDRAW:
+        clearok(curscr, TRUE);
+        a->dirty = true;
+        return true;
+    case ACT_HELP:
+        a->help_from = a->view;
+        a->view = VIEW_HELP;
+        a->dirty = true;
+        return true;
+    default: return false;
+    }
+}
+
 static void handle_key(struct app *a, int ch)
 {
     if (ch == KEY_MOUSE) {
@@ -699,41 +718,20 @@ static void handle_key(struct app *a, int ch)
     }
     if (a->view == VIEW_LESSON && a->measuring) {
         enum action mact = tui_key_action(ch, VIEW_MEASURE);
-        switch (mact) {
-        case ACT_NONE: return;
-        case ACT_QUIT: a->quit = true; return;
-        case ACT_REDRAW:
-            clearok(curscr, TRUE);
-            a->dirty = true;
+        if (common_action(a, mact))
             return;
-        case ACT_HELP:
-            a->help_from = a->view;
-            a->view = VIEW_HELP;
-            a->dirty = true;
-            return;
-        case ACT_NEXT:
-        case ACT_PREV: tui_lesson_handle(a, mact); return;
-        default: tui_measure_handle(a, mact); return;
-        }
+        if (mact == ACT_NEXT || mact == ACT_PREV)
+            tui_lesson_handle(a, mact);
+        else
+            tui_measure_handle(a, mact);
+        return;
     }
     /* typed answers and the step's own letters come before the table */
     if (a->view == VIEW_LESSON && tui_lesson_key(a, ch))
         return;
     enum action act = tui_key_action(ch, a->view);
-    switch (act) {
-    case ACT_NONE: return;
-    case ACT_QUIT: a->quit = true; return;
-    case ACT_REDRAW:
-        clearok(curscr, TRUE);
-        a->dirty = true;
+    if (common_action(a, act))
         return;
-    case ACT_HELP:
-        a->help_from = a->view;
-        a->view = VIEW_HELP;
-        a->dirty = true;
-        return;
-    default: break;
-    }
     if (a->view == VIEW_LESSON)
         tui_lesson_handle(a, act);
     else

@@ -335,30 +335,6 @@ enum rb_status live_plot_scene(const struct live_result *r, const struct live_sp
 
 /* --- readouts ----------------------------------------------------------------- */
 
-static int text_width(const char *s)
-{
-    int w = 0;
-    for (const unsigned char *p = (const unsigned char *)s; *p; p++)
-        if ((*p & 0xC0) != 0x80 && !(p[0] == 0xCC && (p[1] == 0x87 || p[1] == 0x88)))
-            w++;
-    return w;
-}
-
-static void add(struct readout_text *t, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-static void add(struct readout_text *t, const char *fmt, ...)
-{
-    if (t->nlines >= READOUT_MAX_LINES)
-        return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(t->lines[t->nlines], sizeof t->lines[0], fmt, ap);
-    va_end(ap);
-    int w = text_width(t->lines[t->nlines]);
-    if (w > t->width)
-        t->width = w;
-    t->nlines++;
-}
-
 /* A cell of width w, right-aligned: "−1.23" with a Unicode minus. */
 static const char *cell(char *buf, size_t n, double v, int prec, int w, bool unicode)
 {
@@ -369,7 +345,7 @@ static const char *cell(char *buf, size_t n, double v, int prec, int w, bool uni
         snprintf(tmp, sizeof tmp, "\xe2\x88\x92%.*f", prec, -v);
     else
         snprintf(tmp, sizeof tmp, "%.*f", prec, v);
-    int pad = w - text_width(tmp);
+    int pad = w - readout_text_width(tmp);
     snprintf(buf, n, "%*s%s", pad > 0 ? pad : 0, "", tmp);
     return buf;
 }
@@ -377,7 +353,7 @@ static const char *cell(char *buf, size_t n, double v, int prec, int w, bool uni
 /* Pad a label to w columns. */
 static const char *pad(char *buf, size_t n, const char *s, int w)
 {
-    int p = w - text_width(s);
+    int p = w - readout_text_width(s);
     snprintf(buf, n, "%s%*s", s, p > 0 ? p : 0, "");
     return buf;
 }
@@ -401,13 +377,13 @@ void live_format_values(const struct live_result *r, const struct live_spec *spe
         return;
     const struct dyn_sample *s = &run->s[live_index(run, t)];
     char a[48], b[48], c[48], l[64];
-    add(out, "t = %.2f s  %s", s->t, state);
-    add(out, "%s   with roll  quasi-static  steady", pad(l, sizeof l, "", 15));
+    readout_add(out, "t = %.2f s  %s", s->t, state);
+    readout_add(out, "%s   with roll  quasi-static  steady", pad(l, sizeof l, "", 15));
     for (size_t k = 0; k < spec->nplots; k++) {
         enum live_quantity q = spec->plot[k];
         bool has;
         double qv = live_value_qs(s, q, &has);
-        add(out, "%s %s %s %s", pad(l, sizeof l, plain_label(q, unicode), 15),
+        readout_add(out, "%s %s %s %s", pad(l, sizeof l, plain_label(q, unicode), 15),
             cell(a, sizeof a, live_value(s, q), 2, 11, unicode),
             has ? cell(b, sizeof b, qv, 2, 13, unicode) : "            -",
             cell(c, sizeof c, live_value_steady(r, q), 2, 9, unicode));
@@ -468,59 +444,59 @@ void live_format_terms(const struct live_result *r, enum live_terms which, doubl
     const struct dyn_params *p = &r->p;
     switch (which) {
     case LIVE_TERMS_LATERAL:
-        add(out, "(9.40) lateral, N   %s", u ? "m(v̇ + u r) − m H φ̈ = Y₁ + Y₂" : "m(v' + u r) - m H phi'' = Y1 + Y2");
-        add(out, "%s %s  =  %s  %s", pad(l1, sizeof l1, u ? "m(v̇ + u r)" : "m(v' + u r)", 11),
+        readout_add(out, "(9.40) lateral, N   %s", u ? "m(v̇ + u r) − m H φ̈ = Y₁ + Y₂" : "m(v' + u r) - m H phi'' = Y1 + Y2");
+        readout_add(out, "%s %s  =  %s  %s", pad(l1, sizeof l1, u ? "m(v̇ + u r)" : "m(v' + u r)", 11),
             cell(x[0], 48, v.lhs[0], 0, 8, u), pad(l2, sizeof l2, u ? "Y₁" : "Y1", 4),
             cell(x[1], 48, v.rhs[0], 0, 8, u));
-        add(out, "%s %s     %s  %s", pad(l1, sizeof l1, u ? "−m H φ̈" : "-m H phi''", 11),
+        readout_add(out, "%s %s     %s  %s", pad(l1, sizeof l1, u ? "−m H φ̈" : "-m H phi''", 11),
             cell(x[2], 48, v.lhs[1], 0, 8, u), pad(l2, sizeof l2, u ? "Y₂" : "Y2", 4),
             cell(x[3], 48, v.rhs[1], 0, 8, u));
-        add(out, "%s %s     %s  %s", pad(l1, sizeof l1, "sum", 11),
+        readout_add(out, "%s %s     %s  %s", pad(l1, sizeof l1, "sum", 11),
             cell(x[0], 48, sum(v.lhs, v.nl), 0, 8, u), pad(l2, sizeof l2, "sum", 4),
             cell(x[1], 48, sum(v.rhs, v.nr), 0, 8, u));
         break;
     case LIVE_TERMS_ROLL:
-        add(out, "(9.48) roll, N%sm   %s", u ? "·" : " ",
+        readout_add(out, "(9.48) roll, N%sm   %s", u ? "·" : " ",
             u ? "Y H + m g H φ = k_φ φ + c_φ φ̇ + (J_x φ̈ − J_zx ṙ)"
               : "Y H + m g H phi = k_phi phi + c_phi phi' + (Jx phi'' - Jzx r')");
-        add(out, "%s %s  =  %s %s", pad(l1, sizeof l1, "Y H", 9), cell(x[0], 48, v.lhs[0], 0, 8, u),
+        readout_add(out, "%s %s  =  %s %s", pad(l1, sizeof l1, "Y H", 9), cell(x[0], 48, v.lhs[0], 0, 8, u),
             pad(l2, sizeof l2, u ? "k_φ φ" : "k_phi phi", 17), cell(x[1], 48, v.rhs[0], 0, 8, u));
-        add(out, "%s %s     %s %s", pad(l1, sizeof l1, u ? "m g H φ" : "m g H phi", 9),
+        readout_add(out, "%s %s     %s %s", pad(l1, sizeof l1, u ? "m g H φ" : "m g H phi", 9),
             cell(x[0], 48, v.lhs[1], 0, 8, u),
             pad(l2, sizeof l2, u ? "c_φ φ̇" : "c_phi phi'", 17), cell(x[1], 48, v.rhs[1], 0, 8, u));
-        add(out, "%s %s     %s %s", pad(l1, sizeof l1, "sum", 9), cell(x[0], 48, sum(v.lhs, 2), 0, 8, u),
+        readout_add(out, "%s %s     %s %s", pad(l1, sizeof l1, "sum", 9), cell(x[0], 48, sum(v.lhs, 2), 0, 8, u),
             pad(l2, sizeof l2, u ? "J_x φ̈ − J_zx ṙ" : "Jx phi'' - Jzx r'", 17),
             cell(x[1], 48, v.rhs[2], 0, 8, u));
-        add(out, "%s %s     %s %s", pad(l1, sizeof l1, "", 9), pad(l2, sizeof l2, "", 8),
+        readout_add(out, "%s %s     %s %s", pad(l1, sizeof l1, "", 9), pad(l2, sizeof l2, "", 8),
             pad(x[2], 48, "sum", 17), cell(x[1], 48, sum(v.rhs, 3), 0, 8, u));
         break;
     case LIVE_TERMS_YAW:
-        add(out, "(9.40) yaw, N%sm   %s", u ? "·" : " ",
+        readout_add(out, "(9.40) yaw, N%sm   %s", u ? "·" : " ",
             u ? "J_z ṙ − J_zx φ̈ = a₁ Y₁ − a₂ Y₂" : "Jz r' - Jzx phi'' = a1 Y1 - a2 Y2");
-        add(out, "%s %s  =  %s %s", pad(l1, sizeof l1, u ? "J_z ṙ" : "Jz r'", 10),
+        readout_add(out, "%s %s  =  %s %s", pad(l1, sizeof l1, u ? "J_z ṙ" : "Jz r'", 10),
             cell(x[0], 48, v.lhs[0], 0, 8, u), pad(l2, sizeof l2, u ? "a₁ Y₁" : "a1 Y1", 7),
             cell(x[1], 48, v.rhs[0], 0, 8, u));
-        add(out, "%s %s     %s %s", pad(l1, sizeof l1, u ? "−J_zx φ̈" : "-Jzx phi''", 10),
+        readout_add(out, "%s %s     %s %s", pad(l1, sizeof l1, u ? "−J_zx φ̈" : "-Jzx phi''", 10),
             cell(x[0], 48, v.lhs[1], 0, 8, u), pad(l2, sizeof l2, u ? "−a₂ Y₂" : "-a2 Y2", 7),
             cell(x[1], 48, v.rhs[1], 0, 8, u));
         break;
     default: {
         double t1 = p->front.t, t2 = p->rear.t;
-        add(out, "(9.46) per axle, N   %s",
+        readout_add(out, "(9.46) per axle, N   %s",
             u ? "ΔZᵢ = (Yᵢ qᵢ + k_φᵢ φ + c_φᵢ φ̇)/tᵢ" : "dZi = (Yi qi + k_phi_i phi + c_phi_i phi')/ti");
         const char *dz1 = u ? "ΔZ₁" : "dZ1", *dz2 = u ? "ΔZ₂" : "dZ2";
-        add(out, "front %s %s = (%s + %s + %s)/%.2f", dz1, cell(x[0], 48, s->dZ1, 0, 6, u),
+        readout_add(out, "front %s %s = (%s + %s + %s)/%.2f", dz1, cell(x[0], 48, s->dZ1, 0, 6, u),
             cell(x[1], 48, s->Y1 * p->front.q, 0, 5, u),
             cell(x[2], 48, p->front.k_phi * s->phi, 0, 5, u),
             cell(x[3], 48, p->front.c_phi * s->phidot, 0, 4, u), t1);
-        add(out, "rear  %s %s = (%s + %s + %s)/%.2f", dz2, cell(x[0], 48, s->dZ2, 0, 6, u),
+        readout_add(out, "rear  %s %s = (%s + %s + %s)/%.2f", dz2, cell(x[0], 48, s->dZ2, 0, 6, u),
             cell(x[1], 48, s->Y2 * p->rear.q, 0, 5, u),
             cell(x[2], 48, p->rear.k_phi * s->phi, 0, 5, u),
             cell(x[3], 48, p->rear.c_phi * s->phidot, 0, 4, u), t2);
-        add(out, "(9.49) %s %s N%sm = Y d + Y H + m g H %s",
+        readout_add(out, "(9.49) %s %s N%sm = Y d + Y H + m g H %s",
             u ? "ΔZ₁t₁ + ΔZ₂t₂" : "dZ1 t1 + dZ2 t2", cell(x[0], 48, v.lhs[0], 0, 6, u),
             u ? "·" : " ", u ? "φ − (J_x φ̈ − J_zx ṙ)" : "phi - (Jx phi'' - Jzx r')");
-        add(out, "%*s= %s + %s + %s + %s = %s", 17, "", cell(x[0], 48, v.rhs[0], 0, 5, u),
+        readout_add(out, "%*s= %s + %s + %s + %s = %s", 17, "", cell(x[0], 48, v.rhs[0], 0, 5, u),
             cell(x[1], 48, v.rhs[1], 0, 5, u), cell(x[2], 48, v.rhs[2], 0, 5, u),
             cell(x[3], 48, v.rhs[3], 0, 5, u), cell(l1, sizeof l1, sum(v.rhs, 4), 0, 5, u));
         break;

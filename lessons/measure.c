@@ -120,30 +120,6 @@ void measure_keep_band(struct scene *sc, double bottom, double top)
 
 /* --- the readout ---------------------------------------------------------- */
 
-static int text_width(const char *s)
-{
-    int w = 0;
-    for (const unsigned char *p = (const unsigned char *)s; *p; p++)
-        if ((*p & 0xC0) != 0x80)
-            w++;
-    return w;
-}
-
-static void add(struct readout_text *t, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-static void add(struct readout_text *t, const char *fmt, ...)
-{
-    if (t->nlines >= READOUT_MAX_LINES)
-        return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(t->lines[t->nlines], sizeof t->lines[0], fmt, ap);
-    va_end(ap);
-    int w = text_width(t->lines[t->nlines]);
-    if (w > t->width)
-        t->width = w;
-    t->nlines++;
-}
-
 /* "−0.123" with a Unicode minus, or "-0.123". */
 static const char *num(char *buf, size_t n, double v, int prec, bool unicode)
 {
@@ -164,28 +140,28 @@ void measure_format(const struct measure_fit *f, const struct measure_frame *fr,
     char a[32], b[32], c[32];
     double cw, chh;
     measure_cell_size(f, fr, &cw, &chh);
-    add(out, "Ruler: case %d, scale 1:%g, one cell %s %s %s m%s", panel + 1,
+    readout_add(out, "Ruler: case %d, scale 1:%g, one cell %s %s %s m%s", panel + 1,
         round(1000 / fr->mm_per_m * 10) / 10, num(a, sizeof a, cw, 3, false),
         unicode ? "\xc3\x97" : "x", num(b, sizeof b, chh, 3, false),
         fr->break_side ? " (the break is undone)" : "");
     struct vec2 m = measure_page_to_model(fr, cursor);
-    add(out, "cursor      y = %s m   z = %s m", num(a, sizeof a, m.x, 3, unicode),
+    readout_add(out, "cursor      y = %s m   z = %s m", num(a, sizeof a, m.x, 3, unicode),
         num(b, sizeof b, m.y, 3, unicode));
     struct vec2 mm[MEASURE_MAX_MARKS];
     for (int i = 0; i < nmarks && i < MEASURE_MAX_MARKS; i++)
         mm[i] = measure_page_to_model(fr, marks[i]);
     if (nmarks == 0)
-        add(out, "no marks yet: Space marks the cursor's point");
+        readout_add(out, "no marks yet: Space marks the cursor's point");
     if (nmarks == 1)
-        add(out, "mark 1      y = %s m   z = %s m", num(a, sizeof a, mm[0].x, 3, unicode),
+        readout_add(out, "mark 1      y = %s m   z = %s m", num(a, sizeof a, mm[0].x, 3, unicode),
             num(b, sizeof b, mm[0].y, 3, unicode));
     for (int i = 0; i + 1 < nmarks && i < 2; i++)
-        add(out, "%d to %d      %s m   (%sy %s, %sz %s)", i + 1, i + 2,
+        readout_add(out, "%d to %d      %s m   (%sy %s, %sz %s)", i + 1, i + 2,
             num(a, sizeof a, measure_distance(mm[i], mm[i + 1]), 3, false),
             unicode ? "\xce\x94" : "d", num(b, sizeof b, mm[i + 1].x - mm[i].x, 3, unicode),
             unicode ? "\xce\x94" : "d", num(c, sizeof c, mm[i + 1].y - mm[i].y, 3, unicode));
     if (nmarks >= 3)
-        add(out, "angle 1-2-3 %s%s", num(a, sizeof a, measure_angle_deg(mm[0], mm[1], mm[2]), 1,
+        readout_add(out, "angle 1-2-3 %s%s", num(a, sizeof a, measure_angle_deg(mm[0], mm[1], mm[2]), 1,
                                           false),
             unicode ? "\xc2\xb0" : " deg");
 }

@@ -80,7 +80,7 @@ static double get(const struct fig_def *def, const double *values, const char *k
 }
 
 /* Columns taken by a UTF-8 string: continuation bytes and combining marks take none. */
-static int text_width(const char *s)
+int readout_text_width(const char *s)
 {
     int w = 0;
     for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
@@ -100,7 +100,7 @@ static void pad_cat(char *dst, size_t size, const char *str, int cols)
 {
     size_t n = strlen(dst);
     snprintf(dst + n, size - n, "%s", str);
-    for (int w = text_width(str); w < cols; w++) {
+    for (int w = readout_text_width(str); w < cols; w++) {
         n = strlen(dst);
         if (n + 1 < size) {
             dst[n] = ' ';
@@ -109,9 +109,7 @@ static void pad_cat(char *dst, size_t size, const char *str, int cols)
     }
 }
 
-static void add(struct readout_text *t, const char *fmt, ...)
-    __attribute__((format(printf, 2, 3)));
-static void add(struct readout_text *t, const char *fmt, ...)
+void readout_add(struct readout_text *t, const char *fmt, ...)
 {
     if (t->nlines >= READOUT_MAX_LINES)
         return;
@@ -120,7 +118,7 @@ static void add(struct readout_text *t, const char *fmt, ...)
     char *line = t->lines[t->nlines++];
     vsnprintf(line, sizeof t->lines[0], fmt, ap);
     va_end(ap);
-    int w = text_width(line);
+    int w = readout_text_width(line);
     if (w > t->width)
         t->width = w;
 }
@@ -152,15 +150,15 @@ static const char *angle_name(const struct sym *s, int i)
 static void matrix_rows(struct readout_text *t, const struct mat3 *m, const char *const lab[3])
 {
     for (int r = 0; r < 3; r++)
-        add(t, "%s[%7.3f %7.3f %7.3f ]", lab ? lab[r] : "", tidy(m->m[r][0], 5e-4),
+        readout_add(t, "%s[%7.3f %7.3f %7.3f ]", lab ? lab[r] : "", tidy(m->m[r][0], 5e-4),
             tidy(m->m[r][1], 5e-4), tidy(m->m[r][2], 5e-4));
 }
 
 static void fmt_angles(const double a[3], const struct sym *s, struct readout_text *t)
 {
-    add(t, "Angles");
+    readout_add(t, "Angles");
     for (int i = 0; i < 3; i++)
-        add(t, "%-5s %8.1f%-4s = %7.4f rad", angle_name(s, i), tidy(a[i], 0.05), s->deg,
+        readout_add(t, "%-5s %8.1f%-4s = %7.4f rad", angle_name(s, i), tidy(a[i], 0.05), s->deg,
             tidy(a[i] * DEG, 5e-5));
 }
 
@@ -172,7 +170,7 @@ static void fmt_matrix(const struct readout *ro, const double a[3], const struct
     char name[4];
     rot_matrix(&ro->seq, rad, &r);
     rot_sequence_name(&ro->seq, name);
-    add(t, "R = R%s(%s) R%s(%s) R%s(%s)   (%s)", s->sub[ro->seq.axis[2]], angle_name(s, 2),
+    readout_add(t, "R = R%s(%s) R%s(%s) R%s(%s)   (%s)", s->sub[ro->seq.axis[2]], angle_name(s, 2),
         s->sub[ro->seq.axis[1]], angle_name(s, 1), s->sub[ro->seq.axis[0]], angle_name(s, 0),
         name);
     char l0[16], l1[16], l2[16];
@@ -181,7 +179,7 @@ static void fmt_matrix(const struct readout *ro, const double a[3], const struct
     snprintf(l2, sizeof l2, "k%s ", s->sub[3]);
     const char *lab[3] = {l0, l1, l2};
     matrix_rows(t, &r, lab);
-    add(t, "rows: body axes in S%s", s->sub[0]);
+    readout_add(t, "rows: body axes in S%s", s->sub[0]);
 }
 
 static void fmt_elemental(const double a[3], const struct sym *s, struct readout_text *t)
@@ -197,7 +195,7 @@ static void fmt_elemental(const double a[3], const struct sym *s, struct readout
                  s->sub[k], s->sub[k + 1]);
         pad_cat(head, sizeof head, h, k < 2 ? 24 : 0);
     }
-    add(t, "%s", head);
+    readout_add(t, "%s", head);
     for (int r = 0; r < 3; r++) {
         char line[160] = "";
         for (int k = 0; k < 3; k++) {
@@ -206,7 +204,7 @@ static void fmt_elemental(const double a[3], const struct sym *s, struct readout
                      tidy(m[k].m[r][1], 5e-4), tidy(m[k].m[r][2], 5e-4));
             pad_cat(line, sizeof line, c, k < 2 ? 24 : 0);
         }
-        add(t, "%s", line);
+        readout_add(t, "%s", line);
     }
 }
 
@@ -216,18 +214,18 @@ static void fmt_nodes(const double a[3], const struct sym *s, struct readout_tex
     double rad[3] = {a[0] * DEG, a[1] * DEG, a[2] * DEG}, n[3], back[3];
     struct mat3 r;
     enum rb_status st = rot_line_of_nodes(&seq, rad, n);
-    add(t, "Line of nodes j%s = j%s (9.2) in S%s", s->sub[1], s->sub[2], s->sub[0]);
+    readout_add(t, "Line of nodes j%s = j%s (9.2) in S%s", s->sub[1], s->sub[2], s->sub[0]);
     if (st == RB_EGIMBAL)
-        add(t, "  undefined: i%s parallel to k%s", s->sub[3], s->sub[0]);
+        readout_add(t, "  undefined: i%s parallel to k%s", s->sub[3], s->sub[0]);
     else
-        add(t, "  (%6.3f, %6.3f, %6.3f)", tidy(n[0], 5e-4), tidy(n[1], 5e-4), tidy(n[2], 5e-4));
+        readout_add(t, "  (%6.3f, %6.3f, %6.3f)", tidy(n[0], 5e-4), tidy(n[1], 5e-4), tidy(n[2], 5e-4));
     rot_matrix(&seq, rad, &r);
     st = rot_angles(&seq, &r, back);
-    add(t, "  read back: %s %.1f%s %s %.1f%s %s %.1f%s", s->psi, tidy(back[0] / DEG, 0.05),
+    readout_add(t, "  read back: %s %.1f%s %s %.1f%s %s %.1f%s", s->psi, tidy(back[0] / DEG, 0.05),
         s->deg, s->theta, tidy(back[1] / DEG, 0.05), s->deg, s->phi, tidy(back[2] / DEG, 0.05),
         s->deg);
     if (st == RB_EGIMBAL)
-        add(t, "  gimbal lock: only %s %s %s counts", s->psi, a[1] > 0 ? s->minus : "+", s->phi);
+        readout_add(t, "  gimbal lock: only %s %s %s counts", s->psi, a[1] > 0 ? s->minus : "+", s->phi);
 }
 
 static void fmt_pair(double adeg, double bdeg, bool u, struct readout_text *t)
@@ -237,14 +235,14 @@ static void fmt_pair(double adeg, double bdeg, bool u, struct readout_text *t)
     char head[96] = "";
     pad_cat(head, sizeof head, "(a) i first, then j", 24);
     pad_cat(head, sizeof head, "(b) j first, then i", 0);
-    add(t, "%s", head);
+    readout_add(t, "%s", head);
     for (int r = 0; r < 3; r++)
-        add(t, "[%6.3f %6.3f %6.3f]  [%6.3f %6.3f %6.3f]", tidy(ma.m[r][0], 5e-4),
+        readout_add(t, "[%6.3f %6.3f %6.3f]  [%6.3f %6.3f %6.3f]", tidy(ma.m[r][0], 5e-4),
             tidy(ma.m[r][1], 5e-4), tidy(ma.m[r][2], 5e-4), tidy(mb.m[r][0], 5e-4),
             tidy(mb.m[r][1], 5e-4), tidy(mb.m[r][2], 5e-4));
     double ab = fabs(adeg * DEG * bdeg * DEG);
-    add(t, "largest difference %.4f", diff);
-    add(t, "|a b| in rad%s     %.4f", u ? "²" : "^2", ab);
+    readout_add(t, "largest difference %.4f", diff);
+    readout_add(t, "|a b| in rad%s     %.4f", u ? "²" : "^2", ab);
 }
 
 void readout_pqr_values(double theta_deg, double phi_deg, const double rates_deg_s[3],
@@ -271,16 +269,16 @@ static void fmt_pqr(const struct fig_def *def, const double *v, const struct sym
     readout_pqr_values(get(def, v, "theta"), get(def, v, "phi"), rates, &o);
     char head[96] = "";
     pad_cat(head, sizeof head, s->degs + (s->degs[0] == ' '), 10);
-    add(t, "%s%9s %8s %8s", head, "(9.9)", "(9.10)", "(9.12)");
+    readout_add(t, "%s%9s %8s %8s", head, "(9.9)", "(9.10)", "(9.12)");
     const char *nm[3] = {"p", "q", "r"};
     double e10 = 0, e12 = 0;
     for (int i = 0; i < 3; i++) {
-        add(t, "%-8s  %9.2f %8.2f %8.2f", nm[i], tidy(o.exact[i], 0.005), tidy(o.linear[i], 0.005),
+        readout_add(t, "%-8s  %9.2f %8.2f %8.2f", nm[i], tidy(o.exact[i], 0.005), tidy(o.linear[i], 0.005),
             tidy(o.no_pitch[i], 0.005));
         e10 = fmax(e10, fabs(o.linear[i] - o.exact[i]));
         e12 = fmax(e12, fabs(o.no_pitch[i] - o.exact[i]));
     }
-    add(t, "%-8s  %9s %8.2f %8.2f", "error", "", e10, e12);
+    readout_add(t, "%-8s  %9s %8.2f %8.2f", "error", "", e10, e12);
 }
 
 static void fmt_pqr_dot(const struct fig_def *def, const double *v, const struct sym *s,
@@ -296,12 +294,12 @@ static void fmt_pqr_dot(const struct fig_def *def, const double *v, const struct
     rot_accel_linear(ang, rates, acc, li);
     char head[96] = "";
     pad_cat(head, sizeof head, s->degs2 + (s->degs2[0] == ' '), 10);
-    add(t, "%s%7s %7s %6s", head, "exact", "(9.16)", "error");
+    readout_add(t, "%s%7s %7s %6s", head, "exact", "(9.16)", "error");
     const char *nm[3] = {"p", "q", "r"};
     for (int i = 0; i < 3; i++) {
         char lab[16];
         snprintf(lab, sizeof lab, "%s%s", nm[i], s->dot);
-        add(t, "%-*s%7.2f %7.2f %6.2f", 10 + (int)strlen(lab) - text_width(lab), lab,
+        readout_add(t, "%-*s%7.2f %7.2f %6.2f", 10 + (int)strlen(lab) - readout_text_width(lab), lab,
             tidy(ex[i] / DEG, 0.005), tidy(li[i] / DEG, 0.005), fabs(ex[i] - li[i]) / DEG);
     }
 }
@@ -313,13 +311,13 @@ static void fmt_axes(const struct fig_def *def, const double *v, const struct sy
     double e[3][3], l[3][3];
     rot_body_axes_in_s1(th, ph, e[0], e[1], e[2]);
     rot_body_axes_in_s1_linear(th, ph, l[0], l[1], l[2]);
-    add(t, "In S%s      exact (9.13)          first order (9.14)", s->sub[1]);
+    readout_add(t, "In S%s      exact (9.13)          first order (9.14)", s->sub[1]);
     const char *nm[3] = {"i", "j", "k"};
     for (int r = 0; r < 3; r++)
-        add(t, "%s%s  [%6.3f %6.3f %6.3f] [%6.3f %6.3f %6.3f]", nm[r], s->sub[3],
+        readout_add(t, "%s%s  [%6.3f %6.3f %6.3f] [%6.3f %6.3f %6.3f]", nm[r], s->sub[3],
             tidy(e[r][0], 5e-4), tidy(e[r][1], 5e-4), tidy(e[r][2], 5e-4), tidy(l[r][0], 5e-4),
             tidy(l[r][1], 5e-4), tidy(l[r][2], 5e-4));
-    add(t, "largest difference %.4f", rot_body_axes_linear_error(th, ph));
+    readout_add(t, "largest difference %.4f", rot_body_axes_linear_error(th, ph));
 }
 
 double readout_pair_values(double a_deg, double b_deg, struct mat3 *out_a, struct mat3 *out_b)
@@ -436,8 +434,8 @@ static int iget(const struct fig_def *def, const double *values, const char *key
 
 static void pose_failed(struct readout_text *t, enum rb_status st)
 {
-    add(t, "No pose: %s.", rb_strerror(st));
-    add(t, "Bring the roll or the lift back a little.");
+    readout_add(t, "No pose: %s.", rb_strerror(st));
+    readout_add(t, "Bring the roll or the lift back a little.");
 }
 
 static void fmt_axle(const struct fig_def *def, const double *v, bool u, const struct sym *s,
@@ -449,21 +447,21 @@ static void fmt_axle(const struct fig_def *def, const double *v, bool u, const s
     static const char *const pt[3] = {"B", "M", "T"};
     const char *sub = u ? "ᵢ" : "_i";
     const char *where = about > 0 ? " (0.35 m above M" : about < 0 ? " (0.30 m below M" : "";
-    add(t, "%s, %s = %.0f%s about %s%s%s%s%s", layout_title(layout), s->phi, tidy(phi, 0.05),
+    readout_add(t, "%s, %s = %.0f%s about %s%s%s%s%s", layout_title(layout), s->phi, tidy(phi, 0.05),
         s->deg, pt[about < 0 ? 0 : about > 0 ? 2 : 1], sub, where, about ? sub : "",
         about ? ")" : "");
     if (readout_axle_values(layout, phi, about, 0.0, &r) != RB_OK) {
         pose_failed(t, r.status);
         return;
     }
-    add(t, "q (height of M%s) %.1f mm   track %.4f m (%.4f m at rest)", sub, r.q * 1000,
+    readout_add(t, "q (height of M%s) %.1f mm   track %.4f m (%.4f m at rest)", sub, r.q * 1000,
         r.track, r.track0);
-    add(t, "patch mid-point offset %.2f mm exact, %.2f mm first order (z_R %s q)%s",
+    readout_add(t, "patch mid-point offset %.2f mm exact, %.2f mm first order (z_R %s q)%s",
         tidy(r.offset * 1000, 0.005), tidy(r.offset_first * 1000, 0.005), s->minus, s->phi);
     char l[32], rr[32];
     snprintf(l, sizeof l, "%+.2f%s", tidy(r.camber[0] / DEG, 0.005), s->deg);
     snprintf(rr, sizeof rr, "%+.2f%s", tidy(r.camber[1] / DEG, 0.005), s->deg);
-    add(t, "camber to road: left wheel %s, right wheel %s", l, rr);
+    readout_add(t, "camber to road: left wheel %s, right wheel %s", l, rr);
 }
 
 static void fmt_jacking(const struct fig_def *def, const double *v, bool u, const struct sym *s,
@@ -473,7 +471,7 @@ static void fmt_jacking(const struct fig_def *def, const double *v, bool u, cons
     double phi = get(def, v, "phi"), lift = get(def, v, "lift") / 1000.0;
     static const char *const pt[3] = {"B", "M", "T"};
     const char *sub = u ? "ᵢ" : "_i", *p = pt[about < 0 ? 0 : about > 0 ? 2 : 1];
-    add(t, "Roll %s = %.0f%s about %s%s, then lift z = %.0f mm", s->phi, tidy(phi, 0.05), s->deg,
+    readout_add(t, "Roll %s = %.0f%s about %s%s, then lift z = %.0f mm", s->phi, tidy(phi, 0.05), s->deg,
         p, sub, tidy(lift * 1000, 0.05));
     struct readout_axle r;
     if (readout_axle_values(layout, phi, about, lift, &r) != RB_OK) {
@@ -482,24 +480,24 @@ static void fmt_jacking(const struct fig_def *def, const double *v, bool u, cons
     }
     if (r.centre_at_infinity) {
         if (fabs(lift) > 0)
-            add(t, "No roll, only a lift: no centre (it is at infinity).");
+            readout_add(t, "No roll, only a lift: no centre (it is at infinity).");
         else
-            add(t, "No motion at all: every point stays where it is.");
+            readout_add(t, "No motion at all: every point stays where it is.");
         return;
     }
     char lab[96], line[160];
-    add(t, "%26s%s", "", "lateral y    height z");
+    readout_add(t, "%26s%s", "", "lateral y    height z");
     if (about)
         snprintf(lab, sizeof lab, "first order (%sz/%s, z_R)", s->minus, s->phi);
     else
         snprintf(lab, sizeof lab, "Q_z = (%sz/%s, q)", s->minus, s->phi);
     line[0] = '\0';
     pad_cat(line, sizeof line, lab, 26);
-    add(t, "%s%8.1f mm %8.1f mm", line, tidy(r.centre_first.y * 1000, 0.05),
+    readout_add(t, "%s%8.1f mm %8.1f mm", line, tidy(r.centre_first.y * 1000, 0.05),
         r.centre_first.z * 1000);
-    add(t, "%-26s%8.1f mm %8.1f mm", "exact centre of the motion", tidy(r.centre.y * 1000, 0.05),
+    readout_add(t, "%-26s%8.1f mm %8.1f mm", "exact centre of the motion", tidy(r.centre.y * 1000, 0.05),
         r.centre.z * 1000);
-    add(t, "the two are %.1f mm apart", hypot(r.centre.y - r.centre_first.y,
+    readout_add(t, "the two are %.1f mm apart", hypot(r.centre.y - r.centre_first.y,
                                               r.centre.z - r.centre_first.z) * 1000);
 }
 
@@ -510,18 +508,18 @@ static void fmt_vip(const struct fig_def *def, const double *v, bool u, const st
     double phi = get(def, v, "phi");
     struct readout_vip r;
     if (readout_vip_values(fl, rl, phi, &r) != RB_OK) {
-        add(t, "Front %s, rear %s", layout_title(fl), layout_title(rl));
+        readout_add(t, "Front %s, rear %s", layout_title(fl), layout_title(rl));
         pose_failed(t, r.status);
         return;
     }
     const char *s1 = s->sub[1], *s2 = s->sub[2];
-    add(t, "q%s %.1f mm (front)   q%s %.1f mm (rear)   l = a%s + a%s = %.2f m", s1,
+    readout_add(t, "q%s %.1f mm (front)   q%s %.1f mm (rear)   l = a%s + a%s = %.2f m", s1,
         r.vip.q1 * 1000, s2, r.vip.q2 * 1000, s1, s2, r.vip.l);
-    add(t, "d = (q%s a%s + q%s a%s)/l  %6.1f mm    H = h %s d  %6.1f mm", s1, s2, s2, s1,
+    readout_add(t, "d = (q%s a%s + q%s a%s)/l  %6.1f mm    H = h %s d  %6.1f mm", s1, s2, s2, s1,
         r.vip.d * 1000, s->minus, r.vip.H * 1000);
-    add(t, "at %s = %.0f%s, track middles from M: front %+.1f mm, rear %+.1f mm", s->phi,
+    readout_add(t, "at %s = %.0f%s, track middles from M: front %+.1f mm, rear %+.1f mm", s->phi,
         tidy(phi, 0.05), s->deg, tidy(r.mid[0] * 1000, 0.05), tidy(r.mid[1] * 1000, 0.05));
-    add(t, "slide front %s rear  %+.1f mm exact   %+.1f mm first order (q%s %s q%s)%s",
+    readout_add(t, "slide front %s rear  %+.1f mm exact   %+.1f mm first order (q%s %s q%s)%s",
         s->minus, tidy(r.slide * 1000, 0.05), tidy(r.slide_first * 1000, 0.05), s2, s->minus,
         s1, s->phi);
     (void)u;

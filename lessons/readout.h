@@ -73,6 +73,13 @@ struct readout_text {
     int width; /* the widest line, in columns */
 };
 
+/* Append a formatted line (dropped when the readout is full) and widen `width`;
+ * for every module that writes readouts (readout.c, live.c, measure.c). */
+void readout_add(struct readout_text *t, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+/* Columns a UTF-8 string takes: continuation bytes and combining marks take none. */
+int readout_text_width(const char *s);
+
 /* Read "matrix" / "matrix 313" / "pqr" (name and optional argument).  RB_EINVAL
  * with a reason in why for an unknown name or a bad argument. */
 enum rb_status readout_parse(const char *name, const char *arg, struct readout *out, char *why,
