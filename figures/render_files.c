@@ -1,0 +1,360 @@
+/* render_files.c - the page backend's files (render_cairo.h): PNG through libpng
+ * with its pHYs and text chunks, SVG and PDF through cairo's surfaces, each written
+ * atomically; the drawing itself is render_draw_scene() in render_cairo.c. */
+#include "render_cairo.h"
+
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+#include <cairo.h>
+#include <errno.h>
+#include <math.h>
+#include <stdbool.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include "outfile.h"
+#include "png_meta.h"
+#include "render_draw.h"
+
+/* The PDF creation date is fixed so that reruns give the same bytes. */
+#define PDF_DATE "2018-01-01T00:00:00Z"
+
+/* The default family, resolved once per process (fontconfig is slow to ask). */
+static const char *default_family(void)
+{
+    static const char *cached;
+    if (!cached)
+        cached = render_font_resolve(RENDER_FONT_DEFAULT);
+    return cached;
+}
+
+/* --- formats and files ------------------------------------------------------ */
+
+int render_format_from_name(const char *name)
+{
+    static const char *const names[] = {"png", "svg", "pdf"};
+    for (int i = 0; name && i < RENDER_FORMAT_COUNT; i++)
+        if (strcasecmp(name, names[i]) == 0)
+            return i;
+    return -1;
+}
+
+int render_format_from_path(const char *path)
+{
+    const char *dot = path ? strrchr(path, '.') : NULL;
+    const char *slash = path ? strrchr(path, '/') : NULL;
+    if (!dot || (slash && dot < slash))
+        return -1;
+    return render_format_from_name(dot + 1);
+}
+
+const char *render_format_name(enum render_format f)
+{
+    switch (f) {
+    case RENDER_PNG: return "png";
+    case RENDER_SVG: return "svg";
+    case RENDER_PDF: return "pdf";
+    default: return "?";
+    }
+}
+
+void render_meta_for(const struct fig_def *def, struct fig_meta *out, char *source_buf,
+                     size_t source_size)
+{
+    out->title = def->title;
+    out->description = def->caption;
+    if (def->book_figure)
+        snprintf(source_buf, source_size,
+                 "redrawn after Guiggiani, The Science of Vehicle Dynamics, %s",
+                 def->book_figure);
+    else
+        snprintf(source_buf, source_size,
+                 "computed by rollab from the equations of Guiggiani, The Science of Vehicle "
+                 "Dynamics, Chapter 9");
+    out->source = source_buf;
+}
+
+void render_png_size(const struct scene *sc, double dpi, int *width, int *height)
+{
+    *width = (int)lround(sc->width_mm * dpi / 25.4);
+    *height = (int)lround(sc->height_mm * dpi / 25.4);
+}
+
+/* A growing memory buffer for cairo's stream writers. */
+struct membuf {
+    unsigned char *data;
+    size_t len, cap;
+    bool failed;
+};
+
+static cairo_status_t mem_write(void *closure, const unsigned char *data, unsigned int length)
+{
+    struct membuf *m = closure;
+    if (m->len + length > m->cap) {
+        size_t n = m->cap ? m->cap : 65536;
+        while (n < m->len + length)
+            n *= 2;
+        unsigned char *q = realloc(m->data, n);
+        if (!q) {
+            m->failed = true;
+            return CAIRO_STATUS_WRITE_ERROR;
+        }
+        m->data = q;
+        m->cap = n;
+    }
+    memcpy(m->data + m->len, data, length);
+    m->len += length;
+    return CAIRO_STATUS_SUCCESS;
+}
+
+static bool mem_puts(struct membuf *m, const char *s)
+{
+    return mem_write(m, (const unsigned char *)s, (unsigned int)strlen(s)) ==
+           CAIRO_STATUS_SUCCESS;
+}
+
+static void mem_escaped(struct membuf *m, const char *s)
+{
+    for (; *s; s++) {
+        char c[2] = {*s, 0};
+        mem_puts(m, *s == '<' ? "&lt;" : *s == '>' ? "&gt;" : *s == '&' ? "&amp;"
+                    : *s == '"' ? "&quot;" : c);
+    }
+}
+
+static enum rb_status render_png(const struct scene *sc, const struct fig_meta *meta,
+                                 const char *path, double dpi, const char *family)
+{
+    int w, h;
+    render_png_size(sc, dpi, &w, &h);
+    cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+    if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
+        cairo_surface_destroy(s);
+        return RB_ENOMEM;
+    }
+    cairo_t *cr = cairo_create(s);
+    render_draw_scene(cr, sc, dpi / 25.4, family);
+    cairo_destroy(cr);
+    cairo_surface_flush(s);
+
+    const unsigned char *px = cairo_image_surface_get_data(s);
+    int stride = cairo_image_surface_get_stride(s);
+    unsigned char *rgb = malloc((size_t)w * (size_t)h * 3);
+    if (!rgb) {
+        cairo_surface_destroy(s);
+        return RB_ENOMEM;
+    }
+    for (int y = 0; y < h; y++) {
+        const uint32_t *row = (const uint32_t *)(px + (size_t)y * (size_t)stride);
+        unsigned char *o = rgb + (size_t)y * (size_t)w * 3;
+        for (int x = 0; x < w; x++) {
+            o[3 * x] = (row[x] >> 16) & 0xff;
+            o[3 * x + 1] = (row[x] >> 8) & 0xff;
+            o[3 * x + 2] = row[x] & 0xff;
+        }
+    }
+    cairo_surface_destroy(s);
+
+    char software[64];
+    snprintf(software, sizeof software, "rollab %s", ROLLAB_VERSION);
+    struct png_meta_text tx[4];
+    size_t n = 0;
+    if (meta && meta->title)
+        tx[n++] = (struct png_meta_text){"Title", meta->title};
+    if (meta && meta->description)
+        tx[n++] = (struct png_meta_text){"Description", meta->description};
+    tx[n++] = (struct png_meta_text){"Software", software};
+    if (meta && meta->source)
+        tx[n++] = (struct png_meta_text){"Source", meta->source};
+
+    struct outfile of;
+    if (outfile_open(&of, path)) {
+        free(rgb);
+        return RB_EIO;
+    }
+    enum rb_status st = png_meta_write(of.fp, rgb, w, h, (size_t)w * 3, dpi, tx, n);
+    free(rgb);
+    if (st) {
+        outfile_abort(&of);
+        return st == RB_ENOMEM ? st : RB_EIO;
+    }
+    return outfile_commit(&of) ? RB_EIO : RB_OK;
+}
+
+/* cairo numbers SVG surfaces from a counter global to the process ("surface6"
+ * for the sixth surface ever made): renumber them by first appearance, so that
+ * the same scene gives the same bytes however many were drawn before. */
+static bool svg_renumber(struct membuf *in, struct membuf *out)
+{
+    enum { MAXIDS = 64 };
+    unsigned long seen[MAXIDS];
+    size_t nseen = 0;
+    const char *tag = "surface";
+    size_t tl = strlen(tag);
+    for (size_t i = 0; i < in->len;) {
+        bool at = i + tl < in->len && i > 0 && (in->data[i - 1] == '"' || in->data[i - 1] == '#') &&
+                  memcmp(in->data + i, tag, tl) == 0 && in->data[i + tl] >= '0' &&
+                  in->data[i + tl] <= '9';
+        if (!at) {
+            if (mem_write(out, in->data + i, 1) != CAIRO_STATUS_SUCCESS)
+                return false;
+            i++;
+            continue;
+        }
+        size_t j = i + tl;
+        unsigned long id = 0;
+        while (j < in->len && in->data[j] >= '0' && in->data[j] <= '9')
+            id = id * 10 + (unsigned long)(in->data[j++] - '0');
+        size_t k = 0;
+        while (k < nseen && seen[k] != id)
+            k++;
+        if (k == nseen && nseen < MAXIDS)
+            seen[nseen++] = id;
+        char buf[32];
+        snprintf(buf, sizeof buf, "%s%zu", tag, k + 1);
+        if (!mem_puts(out, buf))
+            return false;
+        i = j;
+    }
+    return !out->failed;
+}
+
+/* Labels as invisible text, so the SVG can be searched and read by tools. */
+static void svg_labels(struct membuf *m, const struct scene *sc, const struct fig_meta *meta)
+{
+    const double k = 72.0 / 25.4;
+    char buf[512];
+    mem_puts(m, "<g id=\"rollab-labels\" fill-opacity=\"0\" font-family=\"serif\">\n");
+    if (meta && meta->title) {
+        mem_puts(m, "<title>");
+        mem_escaped(m, meta->title);
+        mem_puts(m, "</title>\n");
+    }
+    for (size_t i = 0; i < sc->nitems; i++) {
+        const struct scene_item *it = &sc->items[i];
+        if (!it->text || !it->npts)
+            continue;
+        const struct vec2 *p = scene_item_pts(sc, it);
+        scene_markup_plain(it->text, true, buf, sizeof buf);
+        char pos[96];
+        snprintf(pos, sizeof pos, "<text x=\"%.2f\" y=\"%.2f\" font-size=\"8\">",
+                 p[0].x * k, (sc->height_mm - p[0].y) * k);
+        mem_puts(m, pos);
+        mem_escaped(m, buf);
+        mem_puts(m, "</text>\n");
+    }
+    mem_puts(m, "</g>\n");
+}
+
+static enum rb_status render_vector(const struct scene *sc, const struct fig_meta *meta,
+                                    const char *path, enum render_format format,
+                                    const char *family)
+{
+    const double k = 72.0 / 25.4;
+    struct membuf m = {0};
+    cairo_surface_t *s;
+    if (format == RENDER_SVG) {
+        s = cairo_svg_surface_create_for_stream(mem_write, &m, sc->width_mm * k,
+                                                sc->height_mm * k);
+        cairo_svg_surface_restrict_to_version(s, CAIRO_SVG_VERSION_1_1);
+    } else {
+        s = cairo_pdf_surface_create_for_stream(mem_write, &m, sc->width_mm * k,
+                                                sc->height_mm * k);
+        char creator[64];
+        snprintf(creator, sizeof creator, "rollab %s", ROLLAB_VERSION);
+        cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATE_DATE, PDF_DATE);
+        cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_MOD_DATE, PDF_DATE);
+        cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, creator);
+        if (meta && meta->title)
+            cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_TITLE, meta->title);
+        if (meta && meta->description)
+            cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_SUBJECT, meta->description);
+        if (meta && meta->source)
+            cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_KEYWORDS, meta->source);
+    }
+    if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
+        cairo_surface_destroy(s);
+        free(m.data);
+        return RB_ENOMEM;
+    }
+    cairo_t *cr = cairo_create(s);
+    render_draw_scene(cr, sc, k, family);
+    cairo_destroy(cr);
+    cairo_surface_finish(s);
+    cairo_status_t cst = cairo_surface_status(s);
+    cairo_surface_destroy(s);
+    if (cst != CAIRO_STATUS_SUCCESS || m.failed) {
+        free(m.data);
+        return RB_ENOMEM;
+    }
+
+    enum rb_status st = RB_OK;
+    if (format == RENDER_SVG) {
+        struct membuf ren = {0};
+        if (!svg_renumber(&m, &ren)) {
+            free(m.data);
+            free(ren.data);
+            return RB_ENOMEM;
+        }
+        free(m.data);
+        m = ren;
+        /* put the label layer just before the closing tag */
+        const char *end = "</svg>";
+        size_t cut = m.len;
+        for (size_t i = m.len >= 6 ? m.len - 6 : 0; i > 0; i--)
+            if (memcmp(m.data + i, end, 6) == 0) {
+                cut = i;
+                break;
+            }
+        struct membuf tail = {0};
+        svg_labels(&tail, sc, meta);
+        mem_puts(&tail, (const char *)"");
+        struct outfile of;
+        if (tail.failed) {
+            st = RB_ENOMEM;
+        } else if (outfile_open(&of, path)) {
+            st = RB_EIO;
+        } else {
+            bool ok = fwrite(m.data, 1, cut, of.fp) == cut &&
+                      fwrite(tail.data, 1, tail.len, of.fp) == tail.len &&
+                      fwrite(m.data + cut, 1, m.len - cut, of.fp) == m.len - cut;
+            if (!ok) {
+                outfile_abort(&of);
+                st = RB_EIO;
+            } else if (outfile_commit(&of)) {
+                st = RB_EIO;
+            }
+        }
+        free(tail.data);
+    } else if (outfile_write(path, m.data, m.len)) {
+        st = RB_EIO;
+    }
+    free(m.data);
+    return st;
+}
+
+enum rb_status render_scene_to_file_opts(const struct scene *sc, const struct fig_meta *meta,
+                                         const char *path, enum render_format format,
+                                         double dpi, const struct render_opts *opts)
+{
+    if (!sc || !path || !(sc->width_mm > 0) || !(sc->height_mm > 0) ||
+        !(dpi >= RENDER_DPI_MIN && dpi <= RENDER_DPI_MAX) || format < 0 ||
+        format >= RENDER_FORMAT_COUNT)
+        return RB_EINVAL;
+    if (!scene_ok(sc))
+        return RB_ENOMEM;
+    const char *family = opts && opts->font_family ? render_font_resolve(opts->font_family)
+                                                   : default_family();
+    if (format == RENDER_PNG)
+        return render_png(sc, meta, path, dpi, family);
+    return render_vector(sc, meta, path, format, family);
+}
+
+enum rb_status render_scene_to_file(const struct scene *sc, const struct fig_meta *meta,
+                                    const char *path, enum render_format format, double dpi)
+{
+    return render_scene_to_file_opts(sc, meta, path, format, dpi, NULL);
+}
