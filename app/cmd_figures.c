@@ -21,22 +21,6 @@
 
 #define MAX_SETS 32
 
-/* fontconfig, used by pango, keeps its configuration until FcFini, which
- * nothing calls: under LeakSanitizer (make check-asan) those caches are not
- * leaks of ours.  The hook is looked up by name; without a sanitizer it is an
- * unused function. */
-const char *__lsan_default_suppressions(void);
-const char *__lsan_default_suppressions(void)
-{
-    return "leak:libfontconfig.so\n";
-}
-
-const char *__lsan_default_options(void);
-const char *__lsan_default_options(void)
-{
-    return "print_suppressions=0";
-}
-
 static const char figures_help[] =
     "Usage: rollab figures [--out DIR] [--format png|svg|pdf] [--dpi N] [--only LIST]\n"
     "                      [--vehicle FILE] [--set KEY=VALUE]... [--list] [--quiet]\n"

@@ -43,6 +43,24 @@ const struct lesson_question *shipped_question(const char *name, size_t step)
     return &l->steps[step].question;
 }
 
+char *test_tmp;
+
+int test_tmp_setup(void **state)
+{
+    (void)state;
+    test_tmp = make_temp_dir();
+    return test_tmp ? 0 : -1;
+}
+
+int test_tmp_teardown(void **state)
+{
+    (void)state;
+    rm_rf(test_tmp);
+    free(test_tmp);
+    test_tmp = NULL;
+    return 0;
+}
+
 int tui_fixture_setup(void **state)
 {
     struct tui_fixture *f = calloc(1, sizeof *f);

@@ -24,6 +24,11 @@ const struct lesson *shipped_lesson(const char *name);
 /* The question of step `step` (0-based) of lesson `name`; fails when it has none. */
 const struct lesson_question *shipped_question(const char *name, size_t step);
 
+/* --- one temporary folder for a whole group (cmocka group setup/teardown) --- */
+extern char *test_tmp;
+int test_tmp_setup(void **state);
+int test_tmp_teardown(void **state);
+
 /* --- pseudo-terminal sessions --- */
 struct tui_fixture {
     char *dir;       /* a fresh temporary folder */

@@ -14,33 +14,17 @@
 #include <sys/stat.h>
 #include <cmocka.h>
 
+#include "fixtures.h"
 #include "harness.h"
 #include "png_meta.h"
 #include "registry.h"
-
-static char *tmp;
-
-static int setup(void **state)
-{
-    (void)state;
-    tmp = make_temp_dir();
-    return tmp ? 0 : -1;
-}
-
-static int teardown(void **state)
-{
-    (void)state;
-    rm_rf(tmp);
-    free(tmp);
-    return 0;
-}
 
 static const char *in_tmp(const char *name)
 {
     static char buf[8][600];
     static int k;
     k = (k + 1) % 8;
-    snprintf(buf[k], sizeof buf[k], "%s/%s", tmp, name);
+    snprintf(buf[k], sizeof buf[k], "%s/%s", test_tmp, name);
     return buf[k];
 }
 
@@ -300,5 +284,5 @@ int main(void)
         cmocka_unit_test(test_reruns_identical), cmocka_unit_test(test_set_changes_output),
         cmocka_unit_test(test_bad_input),
     };
-    return cmocka_run_group_tests(tests, setup, teardown);
+    return cmocka_run_group_tests(tests, test_tmp_setup, test_tmp_teardown);
 }

@@ -18,44 +18,13 @@
 #include "exercise.h"
 #include "exercise_scene.h"
 #include "fig_common.h"
+#include "fixtures.h"
 #include "harness.h"
 #include "png_meta.h"
 #include "registry.h"
 #include "render_cairo.h"
 
 #define DEG (M_PI / 180)
-
-static char *tmp;
-
-/* fontconfig keeps its configuration until FcFini, which nothing in pango calls:
- * LeakSanitizer (make check-asan) is told that this one library's caches are
- * not leaks of ours. */
-const char *__lsan_default_suppressions(void);
-const char *__lsan_default_suppressions(void)
-{
-    return "leak:libfontconfig.so\n";
-}
-
-const char *__lsan_default_options(void);
-const char *__lsan_default_options(void)
-{
-    return "print_suppressions=0";
-}
-
-static int setup(void **state)
-{
-    (void)state;
-    tmp = make_temp_dir();
-    return tmp ? 0 : -1;
-}
-
-static int teardown(void **state)
-{
-    (void)state;
-    rm_rf(tmp);
-    free(tmp);
-    return 0;
-}
 
 static void build(const char *id, const char *const *sets, struct scene *sc)
 {
@@ -172,7 +141,7 @@ static void test_every_scene_every_format(void **state)
         render_meta_for(d, &m, src, sizeof src);
         for (int f = 0; f < RENDER_FORMAT_COUNT; f++) {
             char p[512];
-            snprintf(p, sizeof p, "%s/fig-%s.%s", tmp, d->id,
+            snprintf(p, sizeof p, "%s/fig-%s.%s", test_tmp, d->id,
                      render_format_name((enum render_format)f));
             assert_int_equal(render_scene_to_file(&sc, &m, p, (enum render_format)f, 72), RB_OK);
             struct stat st;
@@ -340,7 +309,7 @@ static void test_9_4_pixels(void **state)
     char src[200];
     render_meta_for(d, &m, src, sizeof src);
     char p[512];
-    snprintf(p, sizeof p, "%s/probe-9.4.png", tmp);
+    snprintf(p, sizeof p, "%s/probe-9.4.png", test_tmp);
     const double dpi = 300, k = dpi / 25.4;
     assert_int_equal(render_scene_to_file(&sc, &m, p, RENDER_PNG, dpi), RB_OK);
     struct png_meta_image img;
@@ -539,5 +508,5 @@ int main(void)
         cmocka_unit_test(test_fit),
         cmocka_unit_test(test_9_10_layout),
     };
-    return cmocka_run_group_tests(tests, setup, teardown);
+    return cmocka_run_group_tests(tests, test_tmp_setup, test_tmp_teardown);
 }

@@ -14,49 +14,18 @@
 #include <sys/stat.h>
 #include <cmocka.h>
 
+#include "fixtures.h"
 #include "harness.h"
 #include "png_meta.h"
 #include "render_cairo.h"
 #include "scene.h"
-
-static char *tmp;
-
-/* fontconfig keeps its configuration until FcFini, which nothing in pango calls:
- * LeakSanitizer (make check-asan) is told that this one library's caches are
- * not leaks of ours. */
-const char *__lsan_default_suppressions(void);
-const char *__lsan_default_suppressions(void)
-{
-    return "leak:libfontconfig.so\n";
-}
-
-const char *__lsan_default_options(void);
-const char *__lsan_default_options(void)
-{
-    return "print_suppressions=0";
-}
-
-static int setup(void **state)
-{
-    (void)state;
-    tmp = make_temp_dir();
-    return tmp ? 0 : -1;
-}
-
-static int teardown(void **state)
-{
-    (void)state;
-    rm_rf(tmp);
-    free(tmp);
-    return 0;
-}
 
 static char *path_in(const char *name)
 {
     static char buf[4][512];
     static int k;
     k = (k + 1) % 4;
-    snprintf(buf[k], sizeof buf[k], "%s/%s", tmp, name);
+    snprintf(buf[k], sizeof buf[k], "%s/%s", test_tmp, name);
     return buf[k];
 }
 
@@ -398,5 +367,5 @@ int main(void)
         cmocka_unit_test(test_refusals),            cmocka_unit_test(test_formats),
         cmocka_unit_test(test_png_meta_roundtrip),  cmocka_unit_test(test_text_over_lines),
     };
-    return cmocka_run_group_tests(tests, setup, teardown);
+    return cmocka_run_group_tests(tests, test_tmp_setup, test_tmp_teardown);
 }
