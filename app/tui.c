@@ -263,6 +263,23 @@ int tui_put(int y, int x, int w, const char *text, int attr, int emph_attr)
     return col;
 }
 
+/* Append one line of text, indented by pad spaces; false when out of memory. */
+static bool push_line(struct app *a, const char *text, int pad, enum tline_style style)
+{
+    struct tline *t = realloc(a->tlines, (a->ntlines + 1) * sizeof *t);
+    if (!t)
+        return false;
+    a->tlines = t;
+    size_t n = strlen(text);
+    char *s = malloc(n + (size_t)pad + 1);
+    if (!s)
+        return false;
+    memset(s, ' ', (size_t)pad);
+    memcpy(s + pad, text, n + 1);
+    a->tlines[a->ntlines++] = (struct tline){s, style};
+    return true;
+}
+
 void tui_wrap(struct app *a, const char *text, int width, enum tline_style style, int indent)
 {
     if (width < 10)
@@ -294,17 +311,8 @@ void tui_wrap(struct app *a, const char *text, int width, enum tline_style style
             int avail = width - (first ? 0 : indent);
             if (ll && lw + 1 + ww > avail) {
                 line[ll] = '\0';
-                struct tline *t = realloc(a->tlines, (a->ntlines + 1) * sizeof *t);
-                if (!t)
+                if (!push_line(a, line, first ? 0 : indent, style))
                     return;
-                a->tlines = t;
-                char *s = malloc(ll + (size_t)indent + 3);
-                if (!s)
-                    return;
-                int pad = first ? 0 : indent;
-                memset(s, ' ', (size_t)pad);
-                memcpy(s + pad, line, ll + 1);
-                a->tlines[a->ntlines++] = (struct tline){s, style};
                 first = false;
                 ll = 0;
                 lw = 0;
@@ -326,30 +334,13 @@ void tui_wrap(struct app *a, const char *text, int width, enum tline_style style
             w = we;
         }
         line[ll] = '\0';
-        if (ll) {
-            struct tline *t = realloc(a->tlines, (a->ntlines + 1) * sizeof *t);
-            if (!t)
-                return;
-            a->tlines = t;
-            char *s = malloc(ll + (size_t)indent + 3);
-            if (!s)
-                return;
-            int pad = first ? 0 : indent;
-            memset(s, ' ', (size_t)pad);
-            memcpy(s + pad, line, ll + 1);
-            a->tlines[a->ntlines++] = (struct tline){s, style};
-        }
+        if (ll && !push_line(a, line, first ? 0 : indent, style))
+            return;
         if (!end)
             break;
         /* a blank line between paragraphs */
-        struct tline *t = realloc(a->tlines, (a->ntlines + 1) * sizeof *t);
-        if (!t)
+        if (!push_line(a, "", 0, style))
             return;
-        a->tlines = t;
-        char *s = strdup("");
-        if (!s)
-            return;
-        a->tlines[a->ntlines++] = (struct tline){s, style};
         p = end + 2;
     }
 }
