@@ -110,8 +110,15 @@ static bool halo_over_white(cairo_t *cr)
     if (cairo_surface_get_type(t) != CAIRO_SURFACE_TYPE_IMAGE ||
         cairo_image_surface_get_format(t) != CAIRO_FORMAT_RGB24)
         return false;
-    double ux0, uy0, ux1, uy1;
-    cairo_stroke_extents(cr, &ux0, &uy0, &ux1, &uy1);
+    /* the stroke stays within half its width of the path (round joins; the glyph
+     * outlines are closed, so no caps): the path's box grown by that is enough, and
+     * far cheaper to have than the stroke's own extents */
+    double ux0, uy0, ux1, uy1, r = cairo_get_line_width(cr) / 2;
+    cairo_path_extents(cr, &ux0, &uy0, &ux1, &uy1);
+    ux0 -= r;
+    uy0 -= r;
+    ux1 += r;
+    uy1 += r;
     double xs[4] = {ux0, ux1, ux0, ux1}, ys[4] = {uy0, uy0, uy1, uy1};
     double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
     for (int i = 0; i < 4; i++) {
