@@ -32,7 +32,7 @@ PKGS      := ncursesw cairo pangocairo libpng libdeflate gsl inih
 # module rollab-cairo.so, opened when something is drawn (app/render_loader.c)
 CORE_PKGS   := ncursesw gsl inih
 RENDER_PKGS := cairo pangocairo libpng libdeflate
-TEST_PKGS := cmocka vterm
+TEST_PKGS := cmocka vterm zlib
 # terminal images (figures/render_image.c): in the renderer module only
 PKGS        += chafa
 RENDER_PKGS += chafa
@@ -86,7 +86,7 @@ APP_LIB_SRC := $(filter-out app/main.c app/render_loader.c,$(APP_SRC))
 ROLLAB      := $(BUILD)/rollab
 RENDER_SO   := $(BUILD)/rollab-cairo.so
 LIBDIR      ?= $(PREFIX)/lib
-RENDER_SRC  := figures/render_cairo.c figures/render_files.c figures/render_common.c figures/png_meta.c figures/png_write.c \
+RENDER_SRC  := figures/render_cairo.c figures/render_files.c figures/render_common.c figures/png_meta.c figures/png_write.c figures/png_deflate.c \
                figures/outfile.c figures/scene.c
 RENDER_SRC  += figures/render_image.c
 RENDER_SRC  += figures/render_gif.c
@@ -237,6 +237,7 @@ DEB_PKGS := gcc make pkg-config libncurses-dev libcairo2-dev libpango1.0-dev lib
 # what single tests and benchmarks need, one line each
 DEB_PKGS += locales
 DEB_PKGS += pngcheck
+DEB_PKGS += zlib1g-dev
 DEB_PKGS += python3-matplotlib
 DEB_PKGS += libchafa-dev
 DEB_PKGS += xterm

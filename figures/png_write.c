@@ -9,15 +9,7 @@
 #include <string.h>
 #include <sys/mman.h>
 
-/* The compression level by the size of the image.  Level 6 gives files about 5 %
- * smaller than zlib's level 6 on the figures, in a quarter of the time; higher
- * levels cost much more for little.  From a page figure at 300 dpi up (a million
- * pixels and more) compressing is most of the time a figure takes, and level 1
- * does it with a third fewer instructions for files 8 % larger (the 13 figures at
- * 300 dpi: 1.32 MB instead of 1.22 MB). */
-#define PNG_WRITE_LEVEL_SMALL 6
-#define PNG_WRITE_LEVEL_LARGE 1
-#define PNG_WRITE_LARGE_PX    1000000
+#include "png_deflate.h"
 
 static void put32(unsigned char *p, uint32_t v)
 {
@@ -76,23 +68,17 @@ static bool text_chunk(FILE *fp, const struct png_meta_text *t)
     return ok;
 }
 
-/* Buffers kept for the next image of the process, grown as needed: a fresh
- * buffer per figure costs a page fault per 4 KiB, as much as compressing it. */
-static unsigned char *raw_buf, *z_buf;
-static size_t raw_cap, z_cap;
-static struct libdeflate_compressor *compressor[2]; /* small, large */
+/* The compressed image, kept for the next one of the process and grown as
+ * needed: a fresh buffer per figure costs a page fault per 4 KiB. */
+static unsigned char *z_buf;
+static size_t z_cap;
 
 /* At exit (or when the module is unloaded): what was kept for the next image. */
 __attribute__((destructor)) static void png_write_release(void)
 {
-    for (int i = 0; i < 2; i++) {
-        libdeflate_free_compressor(compressor[i]);
-        compressor[i] = NULL;
-    }
-    free(raw_buf);
     free(z_buf);
-    raw_buf = z_buf = NULL;
-    raw_cap = z_cap = 0;
+    z_buf = NULL;
+    z_cap = 0;
 }
 
 void *png_write_image_buffer(size_t need)
@@ -106,19 +92,6 @@ void *png_write_image_buffer(size_t need)
         return NULL;
     madvise(b, size, MADV_HUGEPAGE); /* a hint: without it, ordinary pages */
     return b;
-}
-
-static unsigned char *grow(unsigned char **buf, size_t *cap, size_t need)
-{
-    if (need > *cap) {
-        unsigned char *b = png_write_image_buffer(need);
-        if (!b)
-            return NULL;
-        free(*buf);
-        *buf = b;
-        *cap = need;
-    }
-    return *buf;
 }
 
 /* One row in grey, the low byte of each pixel; false when a pixel of it is not grey
@@ -135,45 +108,69 @@ static bool grey_row(const uint32_t *restrict row, unsigned char *restrict o, in
 }
 
 /* One row in RGB: each 0x??RRGGBB pixel stored as the four bytes R G B 0, three
- * apart, so the next pixel overwrites the fourth (one byte past the row is written). */
+ * apart, so the next pixel overwrites the fourth.  The last pixel is stored byte
+ * by byte, so nothing past the row is written. */
 static void rgb_row(const uint32_t *restrict row, unsigned char *restrict o, int w)
 {
-    for (int x = 0; x < w; x++) {
+    for (int x = 0; x < w - 1; x++) {
         uint32_t v = row[x];
         unsigned char b[4] = {(unsigned char)(v >> 16), (unsigned char)(v >> 8), (unsigned char)v,
                               0};
         memcpy(o + 3 * (size_t)x, b, 4);
     }
+    uint32_t v = row[w - 1];
+    unsigned char *p = o + 3 * (size_t)(w - 1);
+    p[0] = (unsigned char)(v >> 16);
+    p[1] = (unsigned char)(v >> 8);
+    p[2] = (unsigned char)v;
 }
 
-/* The scanlines PNG compresses, per row a filter byte (0) then the samples, into
- * raw_buf; grey (one byte a pixel) while every row so far is grey, and RGB from
- * the start again at the first one that is not.  *grey says which it became. */
-static bool scanlines(const unsigned char *px, int w, int h, size_t stride, bool *grey, size_t *len)
+/* The image as png_deflate_rows() asks for it: per row a filter byte (0, none)
+ * then the samples. */
+struct rows {
+    const unsigned char *px;
+    size_t stride;
+    int w;
+    bool grey;     /* one byte a pixel, while every row is grey */
+    bool not_grey; /* a row that was not: start again in RGB */
+};
+
+static bool fill_row(void *ctx, size_t y, unsigned char *dst)
 {
-    size_t grey_len = 1 + (size_t)w, rgb_len = 1 + (size_t)w * 3;
-    /* one byte more: the last row's rgb_row writes past its end */
-    if (!grow(&raw_buf, &raw_cap, grey_len * (size_t)h + 1))
-        return false;
-    *grey = true;
-    for (int y = 0; y < h && *grey; y++) {
-        unsigned char *o = raw_buf + grey_len * (size_t)y;
-        o[0] = 0;
-        *grey = grey_row((const uint32_t *)(const void *)(px + (size_t)y * stride), o + 1, w);
-    }
-    if (*grey) {
-        *len = grey_len * (size_t)h;
+    struct rows *r = ctx;
+    const uint32_t *row = (const uint32_t *)(const void *)(r->px + y * r->stride);
+    dst[0] = 0;
+    if (!r->grey) {
+        rgb_row(row, dst + 1, r->w);
         return true;
     }
-    if (!grow(&raw_buf, &raw_cap, rgb_len * (size_t)h + 1))
-        return false;
-    for (int y = 0; y < h; y++) { /* in order: a row's filter byte after the row before */
-        unsigned char *o = raw_buf + rgb_len * (size_t)y;
-        o[0] = 0;
-        rgb_row((const uint32_t *)(const void *)(px + (size_t)y * stride), o + 1, w);
+    r->not_grey = !grey_row(row, dst + 1, r->w);
+    return !r->not_grey;
+}
+
+/* The image compressed into z_buf, in grey when every pixel is grey, else in RGB:
+ * its length, 0 when out of memory. */
+static size_t compress(const unsigned char *px, int w, int h, size_t stride, bool *grey)
+{
+    struct rows r = {px, stride, w, true, false};
+    for (;;) {
+        size_t bpp = r.grey ? 1 : 3, row = 1 + bpp * (size_t)w;
+        size_t cap = png_deflate_rows_bound(row, (size_t)h);
+        if (cap > z_cap) {
+            unsigned char *b = png_write_image_buffer(cap);
+            if (!b)
+                return 0;
+            free(z_buf);
+            z_buf = b;
+            z_cap = cap;
+        }
+        size_t zlen = png_deflate_rows(row, (size_t)h, bpp, fill_row, &r, z_buf, cap);
+        if (zlen || !r.not_grey) {
+            *grey = r.grey;
+            return zlen;
+        }
+        r.grey = r.not_grey = false; /* a colour row: again, in RGB */
     }
-    *len = rgb_len * (size_t)h;
-    return true;
 }
 
 enum rb_status png_write_rgb24(FILE *fp, const unsigned char *pixels, int width, int height,
@@ -184,18 +181,7 @@ enum rb_status png_write_rgb24(FILE *fp, const unsigned char *pixels, int width,
         !(dpi > 0 && dpi < 1e6))
         return RB_EINVAL;
     bool grey;
-    size_t raw_len = 0;
-    if (!scanlines(pixels, width, height, stride, &grey, &raw_len))
-        return RB_ENOMEM;
-    bool large = (double)width * height >= PNG_WRITE_LARGE_PX;
-    struct libdeflate_compressor **c = &compressor[large];
-    if (!*c &&
-        !(*c = libdeflate_alloc_compressor(large ? PNG_WRITE_LEVEL_LARGE : PNG_WRITE_LEVEL_SMALL)))
-        return RB_ENOMEM;
-    size_t cap = libdeflate_zlib_compress_bound(*c, raw_len);
-    if (!grow(&z_buf, &z_cap, cap))
-        return RB_ENOMEM;
-    size_t zlen = libdeflate_zlib_compress(*c, raw_buf, raw_len, z_buf, cap);
+    size_t zlen = compress(pixels, width, height, stride, &grey);
     if (!zlen)
         return RB_ENOMEM;
     unsigned char *zbuf = z_buf;

@@ -1,13 +1,13 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later
  * Copyright (C) 2026 The rollab developers */
-/* png_write.h - PNG files straight from a cairo image, compressed with libdeflate.
+/* png_write.h - PNG files straight from a cairo image.
  *
  * The figures' PNGs are line art on white: most rows are runs of one colour and
- * many images are grey only.  libpng through zlib spends most of a figure's time
- * filtering and compressing such rows; here the rows go from the cairo surface
- * (CAIRO_FORMAT_RGB24: one uint32 0x00RRGGBB per pixel) into one buffer of
+ * many images are grey only.  The rows go from the cairo surface
+ * (CAIRO_FORMAT_RGB24: one uint32 0x00RRGGBB per pixel), a strip at a time, into
  * unfiltered scanlines (filter type 0, which compresses line art as well as the
- * adaptive filters do) and libdeflate compresses that buffer in one call.
+ * adaptive filters do) that figures/png_deflate.h compresses while they are in
+ * the cache; libdeflate gives the checksums.
  *
  * The file: 8-bit grey when every pixel is grey, else 8-bit RGB; pHYs with the
  * resolution in pixels per metre (dpi / 0.0254); text chunks, tEXt for ASCII

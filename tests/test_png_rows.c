@@ -1,10 +1,10 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later
  * Copyright (C) 2026 The rollab developers */
-/* test_png_rows.c - the PNG writer's row conversion and its two compression levels
- * (figures/png_write.c): images on both sides of the size where the level changes,
- * grey ones that turn out to be RGB at their very last pixel, and widths that leave
- * every remainder of a vector loop, all decoded by libpng (png_meta_read) to exactly
- * the pixels written. */
+/* test_png_rows.c - the PNG writer's row conversion (figures/png_write.c): images
+ * of many sizes one after another (the kept buffers grow), grey ones that turn out
+ * to be RGB at their very last pixel, in the first strip of rows or many strips on,
+ * and widths that leave every remainder of a vector loop, all decoded by libpng
+ * (png_meta_read) to exactly the pixels written. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -118,11 +118,18 @@ static void test_colour_at_the_end(void **state)
     px[(size_t)w * 40 + 150] = 0x808080;
     expect_roundtrip(px, w, h, 4 * (size_t)w, 0);
     free(px);
+    /* many strips of grey rows compressed before the colour is met */
+    w = 1000;
+    h = 700;
+    px = line_art(w, h, 4 * (size_t)w, false, 11);
+    px[(size_t)w * (size_t)h - 1] = 0x00ff00;
+    expect_roundtrip(px, w, h, 4 * (size_t)w, 2);
+    free(px);
 }
 
-/* Both levels: just under and at a million pixels, grey and RGB, one after another
- * in the process (each keeps its compressor and the buffers grow). */
-static void test_both_levels(void **state)
+/* Sizes one after another in the process, grey and RGB: the buffers kept for the
+ * next image grow, and a smaller image after a larger one is whole. */
+static void test_sizes_one_after_another(void **state)
 {
     (void)state;
     const int sizes[][2] = {{999, 1000}, {1000, 1000}, {1250, 1000}, {640, 480}};
@@ -143,7 +150,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_widths),
         cmocka_unit_test(test_colour_at_the_end),
-        cmocka_unit_test(test_both_levels),
+        cmocka_unit_test(test_sizes_one_after_another),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
