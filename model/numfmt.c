@@ -61,18 +61,30 @@ static u128 pow5(int k)
     return pow5_table[k];
 }
 
-/* The digits of q (q > 0), most significant first; returns how many. */
+/* The digits of q (q > 0), most significant first; returns how many.  Two at a
+ * time, from a table of the pairs 00-99, written from the end. */
 static int digits_of(uint64_t q, char *out)
 {
+    static const char pairs[201] = "00010203040506070809101112131415161718192021222324"
+                                   "25262728293031323334353637383940414243444546474849"
+                                   "50515253545556575859606162636465666768697071727374"
+                                   "75767778798081828384858687888990919293949596979899";
     char tmp[24];
-    int n = 0;
-    do {
-        tmp[n++] = (char)('0' + q % 10);
-        q /= 10;
-    } while (q);
-    for (int i = 0; i < n; i++)
-        out[i] = tmp[n - 1 - i];
-    return n;
+    int n = 24;
+    while (q >= 100) {
+        unsigned r = (unsigned)(q % 100);
+        q /= 100;
+        tmp[--n] = pairs[2 * r + 1];
+        tmp[--n] = pairs[2 * r];
+    }
+    if (q >= 10) {
+        tmp[--n] = pairs[2 * q + 1];
+        tmp[--n] = pairs[2 * q];
+    } else {
+        tmp[--n] = (char)('0' + q);
+    }
+    memcpy(out, tmp + n, (size_t)(24 - n));
+    return 24 - n;
 }
 
 /* Lay out the significant digits d[0..n) of the value 0.d x 10^point like %g:
@@ -212,13 +224,27 @@ static bool interval_frac(u128 xl, u128 xh, u128 xv, bool incl, int s, struct in
 /* The candidate in [cl, ch] with the most trailing zeros, nearest v: q 10^j. */
 static uint64_t shortest_in(const struct interval *iv, int *j_out)
 {
-    /* the most trailing zeros a candidate in [cl, ch] can have */
+    /* the most trailing zeros a candidate can have: the largest j at which the
+     * interval still holds a multiple of 10^j, i.e. floor(ch / 10^j) is above
+     * floor((cl - 1) / 10^j).  Divided by constants (multiplications), four
+     * digits at a time first; c follows cv down. */
+    uint64_t a = iv->ch, b = iv->cl ? iv->cl - 1 : 0, c = iv->cv;
     int j = 0;
-    while (j < 19 && iv->ch / pow10_64[j + 1] * pow10_64[j + 1] >= iv->cl)
+    while (a / 10000 > b / 10000) {
+        a /= 10000;
+        b /= 10000;
+        c /= 10000;
+        j += 4;
+    }
+    while (a / 10 > b / 10) {
+        a /= 10;
+        b /= 10;
+        c /= 10;
         j++;
+    }
     uint64_t unit = pow10_64[j];
     /* the multiple of 10^j nearest v (v's scaled value cv + fraction) */
-    uint64_t q0 = iv->cv / unit, r = iv->cv % unit;
+    uint64_t q0 = c, r = iv->cv - q0 * unit;
     bool up;
     if (j == 0)
         up = iv->v_half_up;
