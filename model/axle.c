@@ -3,7 +3,9 @@
 #include "axle.h"
 
 #include <math.h>
+#include <stdbool.h>
 #include <stddef.h>
+#include <string.h>
 
 #include "linkage.h"
 
@@ -115,11 +117,11 @@ enum rb_status axle_about_point(const struct axle_params *a, enum axle_about abo
 /* Solve one wheel of the LEFT-wheel problem (the right wheel comes mirrored) and fill
  * its pose in the frame of that problem. */
 static enum rb_status solve_wheel(const struct axle_params *a, const struct linkage *k, double phi,
-                                  struct point2 o, double delta0, struct axle_wheel_pose *w)
+                                  double cp, double sp, struct point2 o, double delta0,
+                                  struct axle_wheel_pose *w)
 {
     struct linkage_state st;
-    double cp = cos(phi), sp = sin(phi);
-    enum rb_status rs = linkage_solve(k, phi, o, delta0, &st);
+    enum rb_status rs = linkage_solve_cs(k, cp, sp, o, delta0, &st);
     if (rs)
         return rs;
 
@@ -210,7 +212,7 @@ static void migrated_centre(struct axle_pose *p)
     p->q_centre = p2(a.y + s * u[0][0], a.z + s * u[0][1]);
 }
 
-static void body_outline(const struct axle_params *a, struct axle_pose *p)
+static void body_outline(const struct axle_params *a, struct axle_pose *p, double cp, double sp)
 {
     double w = a->t / 4, zlo = HUGE_VAL, zhi = -HUGE_VAL;
     const struct point2 *in[VEHICLE_LAYOUT_MAX_POINTS + 1] = {NULL};
@@ -227,7 +229,6 @@ static void body_outline(const struct axle_params *a, struct axle_pose *p)
     zlo -= 0.05;
     zhi = fmax(zhi + 0.05, zlo + 0.25);
     const struct point2 c[AXLE_BODY_OUTLINE_N] = {{-w, zlo}, {w, zlo}, {w, zhi}, {-w, zhi}};
-    double cp = cos(p->phi), sp = sin(p->phi);
     for (int i = 0; i < AXLE_BODY_OUTLINE_N; i++)
         p->body_outline[i] = p2(p->body_origin.y + cp * c[i].y - sp * c[i].z,
                                 p->body_origin.z + sp * c[i].y + cp * c[i].z);
@@ -239,12 +240,40 @@ struct point2 axle_body_to_road(const struct axle_pose *p, struct point2 b)
     return p2(p->body_origin.y + cp * b.y - sp * b.z, p->body_origin.z + sp * b.y + cp * b.z);
 }
 
+/* An axle's linkage and first-order values, which every pose of it starts from: kept
+ * for the next call with the same parameters byte for byte (a sweep asks for
+ * thousands of poses of one axle), so the same numbers as made afresh. */
+struct axle_setup {
+    bool valid;
+    struct axle_params a;
+    struct linkage k;
+    struct axle_first_order fo;
+};
+
+static enum rb_status setup_for(const struct axle_params *a, const struct linkage **k,
+                                const struct axle_first_order **fo)
+{
+    static _Thread_local struct axle_setup kept;
+    if (!kept.valid || memcmp(&kept.a, a, sizeof *a) != 0) {
+        struct linkage_state st0;
+        enum rb_status rs;
+        kept.valid = false;
+        if ((rs = linkage_init(a, &kept.k)) || (rs = linkage_place(&kept.k, 0, &st0)) ||
+            (rs = first_order_from_state(a, &st0, &kept.fo)))
+            return rs;
+        memcpy(&kept.a, a, sizeof *a);
+        kept.valid = true;
+    }
+    *k = &kept.k;
+    *fo = &kept.fo;
+    return RB_OK;
+}
+
 enum rb_status axle_pose(const struct axle_params *a, const struct axle_pose_in *in,
                          struct axle_pose *out)
 {
-    struct linkage k;
-    struct linkage_state st0;
-    struct axle_first_order fo;
+    const struct linkage *k;
+    const struct axle_first_order *fo;
     struct axle_pose p = {0};
     struct point2 R;
     enum rb_status rs;
@@ -253,10 +282,9 @@ enum rb_status axle_pose(const struct axle_params *a, const struct axle_pose_in 
         return RB_EINVAL;
     if (fabs(in->phi) > M_PI / 2)
         return RB_ERANGE;
-    if ((rs = linkage_init(a, &k)) || (rs = linkage_place(&k, 0, &st0)) ||
-        (rs = first_order_from_state(a, &st0, &fo)))
+    if ((rs = setup_for(a, &k, &fo)))
         return rs;
-    if ((rs = about_from_q(fo.q, in->about, in->about_height, in->about_point, &R)))
+    if ((rs = about_from_q(fo->q, in->about, in->about_height, in->about_point, &R)))
         return rs;
 
     double cp = cos(in->phi), sp = sin(in->phi);
@@ -269,20 +297,21 @@ enum rb_status axle_pose(const struct axle_params *a, const struct axle_pose_in 
     p.about_body = R;
     p.about = p2(R.y, R.z + in->heave);
 
-    if ((rs = solve_wheel(a, &k, in->phi, o, 0, &p.wheel[0])))
+    if ((rs = solve_wheel(a, k, in->phi, cp, sp, o, 0, &p.wheel[0])))
         return rs;
     /* the right wheel: the mirror image of a left wheel under the mirrored body pose.  Its
      * arm angle is, to first order in the roll, minus the left one: a good first guess
      * (with heave both move alike, so then start from rest) */
     double guess = in->heave == 0 ? -p.wheel[0].arm_angle : 0;
-    if ((rs = solve_wheel(a, &k, -in->phi, mirror(o), guess, &p.wheel[1])))
+    if ((rs = solve_wheel(a, k, -in->phi, cos(-in->phi), sin(-in->phi), mirror(o), guess,
+                          &p.wheel[1])))
         return rs;
     mirror_wheel(&p.wheel[1]);
 
     p.track = p.wheel[0].contact.y - p.wheel[1].contact.y;
     p.patch_mid_offset = (p.wheel[0].contact.y + p.wheel[1].contact.y) / 2 - p.about.y;
     migrated_centre(&p);
-    body_outline(a, &p);
+    body_outline(a, &p, cp, sp);
     *out = p;
     return RB_OK;
 }

@@ -271,12 +271,19 @@ static void contact_height(const struct linkage *k, const struct linkage_state *
 enum rb_status linkage_solve(const struct linkage *k, double phi, struct point2 o, double delta0,
                              struct linkage_state *out)
 {
-    double cp = cos(phi), sp = sin(phi);
+    if (!isfinite(phi))
+        return RB_EINVAL;
+    return linkage_solve_cs(k, cos(phi), sin(phi), o, delta0, out);
+}
+
+enum rb_status linkage_solve_cs(const struct linkage *k, double cp, double sp, struct point2 o,
+                                double delta0, struct linkage_state *out)
+{
     double delta = delta0;
     struct linkage_state st;
     enum rb_status rs;
 
-    if (!isfinite(phi) || !finite2(o) || !isfinite(delta0))
+    if (!isfinite(cp) || !isfinite(sp) || !finite2(o) || !isfinite(delta0))
         return RB_EINVAL;
     rs = place(k, delta, false, &st);
     if (rs)

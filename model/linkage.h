@@ -82,6 +82,9 @@ struct point2 linkage_carrier_point(const struct linkage *k, const struct linkag
  * road = o + Rot(phi) body.  delta0 is the first guess.  Statuses as axle_pose(). */
 enum rb_status linkage_solve(const struct linkage *k, double phi, struct point2 o, double delta0,
                              struct linkage_state *out);
+/* The same with cp = cos(phi) and sp = sin(phi) given (a caller that has them). */
+enum rb_status linkage_solve_cs(const struct linkage *k, double cp, double sp, struct point2 o,
+                                double delta0, struct linkage_state *out);
 
 /* The layouts' own steps, named in the layout table (model/vehicle.h): the check and
  * precomputation of the reference after linkage_init's common checks (every hardpoint

@@ -9,6 +9,7 @@
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <string.h>
 #include <cmocka.h>
 
 #include "assert_near.h"
@@ -407,6 +408,37 @@ static void test_pose_consistency(void **state)
     }
 }
 
+/* axle_pose keeps the set-up of the last axle it saw: a changed hardpoint (even the
+ * smallest) is seen at once, an axle that fails to set up is not kept, and going
+ * back to an axle gives its poses bit for bit, whatever came between. */
+static void test_setup_kept(void **state)
+{
+    (void)state;
+    struct axle_params a, b, bad;
+    layout_axle(SUSP_DOUBLE_WISHBONE, &a);
+    b = a;
+    b.lower_inner.z = nextafter(b.lower_inner.z, 1); /* one ulp higher */
+    struct axle_pose pa = pose_at(&a, 4 * DEG, AXLE_ABOUT_M, 0);
+    struct axle_pose pb = pose_at(&b, 4 * DEG, AXLE_ABOUT_M, 0);
+    assert_true(memcmp(&pa.wheel[0].lower_inner, &pb.wheel[0].lower_inner,
+                       sizeof pa.wheel[0].lower_inner) != 0);
+    bad = a;
+    bad.lower_inner = bad.lower_outer; /* no lower arm */
+    struct axle_pose_in in = {.phi = 4 * DEG};
+    struct axle_pose p;
+    assert_int_equal(axle_pose(&bad, &in, &p), RB_ENOSOLUTION);
+    assert_int_equal(axle_pose(&bad, &in, &p), RB_ENOSOLUTION); /* again: still refused */
+    for (int l = 0; l < SUSP_LAYOUT_COUNT; l++) {
+        struct axle_params o;
+        layout_axle(l, &o);
+        pose_at(&o, -3 * DEG, AXLE_ABOUT_T, 0.01);
+    }
+    struct axle_pose again = pose_at(&a, 4 * DEG, AXLE_ABOUT_M, 0);
+    assert_memory_equal(&again.wheel, &pa.wheel, sizeof pa.wheel);
+    assert_memory_equal(&again.q_centre, &pa.q_centre, sizeof pa.q_centre);
+    assert_memory_equal(&again.body_outline, &pa.body_outline, sizeof pa.body_outline);
+}
+
 static void test_errors(void **state)
 {
     (void)state;
@@ -449,6 +481,7 @@ int main(void)
         cmocka_unit_test(test_limit_c_outboard),
         cmocka_unit_test(test_patch_symmetry),
         cmocka_unit_test(test_pose_consistency),
+        cmocka_unit_test(test_setup_kept),
         cmocka_unit_test(test_errors),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
