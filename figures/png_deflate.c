@@ -328,12 +328,12 @@ static void write_tokens(struct bits *b, const struct coder *c)
             put(b, c->lit_code[t], c->lit_len[t]);
             continue;
         }
-        unsigned len = (t >> 3) & 0x1ff, ls = c->len_sym[len];
+        unsigned len = (t >> 3) & 0x1ff, ls = c->len_sym[len], ll = c->lit_len[257 + ls];
         int which = (int)(t & 7), ds = c->dsym[which];
-        put(b, c->lit_code[257 + ls], c->lit_len[257 + ls]);
-        put(b, len - len_base[ls], len_extra[ls]);
-        put(b, c->dist_code[ds], c->dist_len[ds]);
-        put(b, (uint32_t)(c->dval[which] - dist_base[ds]), dist_extra[ds]);
+        /* a code and its extra bits in one go: 15 + 5 and 15 + 13 bits at most */
+        put(b, c->lit_code[257 + ls] | (uint32_t)(len - len_base[ls]) << ll, ll + len_extra[ls]);
+        put(b, c->dist_code[ds] | (uint32_t)(c->dval[which] - dist_base[ds]) << c->dist_len[ds],
+            (unsigned)c->dist_len[ds] + dist_extra[ds]);
     }
     put(b, c->lit_code[END_OF_BLOCK], c->lit_len[END_OF_BLOCK]);
 }
@@ -381,7 +381,8 @@ static void tokenize(struct coder *c, const unsigned char *w, size_t back, size_
         int which = 0;
         for (int k = 0; k < N_CAND && m < max && (k < 2 || m < SHORT); k++) {
             size_t d = c->dval[k];
-            if (!d || d > back + i)
+            /* to beat m it must match at m too: most candidates fail at that byte */
+            if (!d || d > back + i || w[i + m] != w[i + m - d])
                 continue;
             size_t l = same(w + i, w + i - d, max);
             if (l > m) {
