@@ -6,10 +6,12 @@
 #include <errno.h>
 #include <poll.h>
 #include <signal.h>
+#include <stdatomic.h>
 #include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -166,7 +168,18 @@ static void lost_file(long tag, const char *path, int err, void *ctx)
     send_frame(ctx, (size_t)tag, 3);
 }
 
-static void worker(int fd, const size_t *jobs, size_t njobs, batch_job_fn job, void *ctx)
+/* The jobs in the order they are handed out (largest first) and the next one to
+ * take, in memory the workers share with the caller: each worker takes the next
+ * job when it is free, so the work evens out whatever a job turns out to cost.
+ * stop is set once a job has failed: no more are taken. */
+struct queue {
+    atomic_size_t next;
+    atomic_bool stop;
+    size_t n;
+    size_t order[]; /* n entries */
+};
+
+static void worker(int fd, struct queue *q, batch_job_fn job, void *ctx)
 {
     /* what a job says on stderr is caught and sent with its status */
     struct sender sd = {fd, NULL, NULL};
@@ -177,12 +190,18 @@ static void worker(int fd, const size_t *jobs, size_t njobs, batch_job_fn job, v
     stderr = sd.mem;
     /* the files are put in place at the end, all at once (figures/outfile.h) */
     render_defer_begin();
-    for (size_t k = 0; k < njobs; k++) {
-        render_defer_tag((long)jobs[k]);
-        int st = job(jobs[k], ctx);
-        send_frame(&sd, jobs[k], st);
-        if (st)
-            break; /* the caller stops everything at the first failure */
+    while (!atomic_load(&q->stop)) {
+        size_t k = atomic_fetch_add(&q->next, 1);
+        if (k >= q->n)
+            break;
+        size_t j = q->order[k];
+        render_defer_tag((long)j);
+        int st = job(j, ctx);
+        send_frame(&sd, j, st);
+        if (st) {
+            atomic_store(&q->stop, true); /* the caller stops everything at the first failure */
+            break;
+        }
     }
     render_defer_end(lost_file, &sd);
     _exit(0);
@@ -219,29 +238,17 @@ static void say_once(struct said *s, const char *msg, size_t len)
     }
 }
 
-/* Largest first, each to the least loaded worker. */
-static void assign(size_t n, const double *weight, int nw, size_t *order, int *owner)
+/* The jobs largest first (equal weights keep their order). */
+static void largest_first(size_t n, const double *weight, size_t *order)
 {
     for (size_t i = 0; i < n; i++)
         order[i] = i;
-    for (size_t i = 1; i < n; i++) /* insertion sort: a few dozen figures */
-        for (size_t k = i; k > 0; k--) {
-            double a = weight ? weight[order[k - 1]] : 1, b = weight ? weight[order[k]] : 1;
-            if (a >= b)
-                break;
+    for (size_t i = 1; i < n && weight; i++) /* insertion sort: a few dozen figures */
+        for (size_t k = i; k > 0 && weight[order[k - 1]] < weight[order[k]]; k--) {
             size_t t = order[k];
             order[k] = order[k - 1];
             order[k - 1] = t;
         }
-    double load[MAX_WORKERS] = {0};
-    for (size_t k = 0; k < n; k++) {
-        int best = 0;
-        for (int w = 1; w < nw; w++)
-            if (load[w] < load[best])
-                best = w;
-        owner[order[k]] = best;
-        load[best] += weight ? weight[order[k]] : 1;
-    }
 }
 
 /* Read one whole frame (and its message) from fd: 1, 0 at the end, -1 on error. */
@@ -276,8 +283,8 @@ struct pool {
     struct signals sig;
 };
 
-/* Fork a worker with its share of the jobs; 0 or the exit status after the message. */
-static int start_worker(struct pool *pl, const size_t *mine, size_t nm, batch_job_fn job, void *ctx)
+/* Fork a worker that takes jobs from q; 0 or the exit status after the message. */
+static int start_worker(struct pool *pl, struct queue *q, batch_job_fn job, void *ctx)
 {
     int p[2];
     if (pipe(p) != 0)
@@ -293,7 +300,7 @@ static int start_worker(struct pool *pl, const size_t *mine, size_t nm, batch_jo
         for (int k = 0; k < pl->nw; k++)
             close(pl->fds[k]);
         signals_child(&pl->sig);
-        worker(p[1], mine, nm, job, ctx);
+        worker(p[1], q, job, ctx);
     }
     close(p[1]);
     if (pid < 0) {
@@ -306,22 +313,15 @@ static int start_worker(struct pool *pl, const size_t *mine, size_t nm, batch_jo
     return 0;
 }
 
-/* Every worker started, each with the jobs assign() gave it; 0 or the exit status of
- * the first that could not be. */
-static int start_all(struct pool *pl, int workers, size_t n, const size_t *order, const int *owner,
-                     size_t *mine, batch_job_fn job, void *ctx)
+/* Every worker started; 0 or the exit status of the first that could not be. */
+static int start_all(struct pool *pl, int workers, struct queue *q, batch_job_fn job, void *ctx)
 {
     int rc = 0;
     signals_take(&pl->sig);
     fflush(stdout);
     fflush(stderr);
-    for (int w = 0; w < workers && !rc; w++) {
-        size_t nm = 0;
-        for (size_t k = 0; k < n; k++)
-            if (owner[order[k]] == w)
-                mine[nm++] = order[k];
-        rc = start_worker(pl, mine, nm, job, ctx);
-    }
+    for (int w = 0; w < workers && !rc; w++)
+        rc = start_worker(pl, q, job, ctx);
     signals_unblock(&pl->sig);
     return rc;
 }
@@ -418,29 +418,28 @@ int batch_run(size_t n, const double *weight, int workers, batch_job_fn job, bat
     if (workers <= 1)
         return run_in_order(n, job, done, ctx, status);
 
-    size_t *order = malloc(n * sizeof *order), *mine = malloc(n * sizeof *mine);
-    int *owner = malloc(n * sizeof *owner);
-    if (!order || !mine || !owner) {
-        free(order);
-        free(mine);
-        free(owner);
+    size_t qsize = sizeof(struct queue) + n * sizeof(size_t);
+    struct queue *q = mmap(NULL, qsize, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+    if (q == MAP_FAILED)
         return run_in_order(n, job, done, ctx, status);
-    }
-    assign(n, weight, workers, order, owner);
+    atomic_init(&q->next, 0);
+    atomic_init(&q->stop, false);
+    q->n = n;
+    largest_first(n, weight, q->order);
     for (size_t i = 0; i < n; i++)
         status[i] = -1;
 
     struct pool pl = {.nw = 0};
     bool stopped;
-    int rc = start_all(&pl, workers, n, order, owner, mine, job, ctx);
+    int rc = start_all(&pl, workers, q, job, ctx);
+    if (rc)
+        atomic_store(&q->stop, true);
     rc = collect(&pl, n, done, ctx, status, rc, &stopped);
     rc = reap(&pl, stopped, rc);
     signals_restore(&pl.sig);
     for (size_t i = 0; i < n && !rc; i++)
         if (status[i] != 0) /* a job that never reported */
             rc = cli_io_error("figures: a figure was not drawn");
-    free(order);
-    free(mine);
-    free(owner);
+    munmap(q, qsize);
     return rc;
 }

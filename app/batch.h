@@ -3,8 +3,9 @@
 /* batch.h - independent jobs (the figures of `rollab figures`) run by worker
  * processes, so that the cores of the machine draw at once.
  *
- * The jobs are handed out largest first to the least loaded worker (by the
- * weights given, e.g. pixels), each worker a fork() of the caller: it sees the
+ * The jobs are handed out largest first (by the weights given, e.g. pixels), each
+ * to the next worker that is free, so the work evens out whatever a job turns out
+ * to cost.  Each worker is a fork() of the caller: it sees the
  * caller's memory as it was (the scenes built before), and its output files are
  * written atomically as everywhere (figures/outfile.h), all put in place together
  * once the worker has done its share: one wait for the disk per worker, not two per

@@ -24,7 +24,9 @@
 struct ctx {
     const char *dir;
     int fail_at; /* job that fails with status 3, or -1 */
-    bool warn;   /* every job says the same warning */
+    int wait_at; /* job that waits until every other job has run, or -1 (0 means -1) */
+    size_t n;
+    bool warn; /* every job says the same warning */
     int done_calls;
 };
 
@@ -38,6 +40,20 @@ static int job(size_t i, void *p)
         return 4;
     fputs("ran\n", f);
     fclose(f);
+    /* the long job: it ends once every other one is done, which only a worker that
+     * is free takes on (a fixed share of the jobs per worker would wait for ever) */
+    for (int tries = 0; c->wait_at > 0 && (int)i == c->wait_at - 1 && tries < 1000; tries++) {
+        size_t ran = 0;
+        for (size_t k = 0; k < c->n; k++) {
+            snprintf(path, sizeof path, "%s/job-%zu", c->dir, k);
+            ran += access(path, F_OK) == 0;
+        }
+        if (ran == c->n)
+            break;
+        if (tries == 999)
+            return 5;
+        usleep(10000);
+    }
     if (c->warn)
         fputs("rollab: warning: the same for every job\n", stderr);
     if ((int)i == c->fail_at) {
@@ -93,6 +109,25 @@ static void test_every_job_once(void **state)
     assert_int_equal(rc, 0);
     assert_string_equal(err, "");
     assert_int_equal(c.done_calls, 9);
+    for (size_t i = 0; i < 9; i++) {
+        assert_int_equal(status[i], 0);
+        assert_int_equal(runs_of(dir, i), 1);
+    }
+    free(err);
+    rm_rf(dir);
+    free(dir);
+}
+
+/* A job that takes long does not hold back the others: they all go to the worker
+ * that is free (here the first job lasts until all the others have run). */
+static void test_free_worker_takes_the_rest(void **state)
+{
+    (void)state;
+    char *dir = make_temp_dir();
+    struct ctx c = {.dir = dir, .fail_at = -1, .wait_at = 1, .n = 9};
+    int status[9], rc;
+    char *err = run_caught(9, NULL, 2, &c, &rc, status);
+    assert_int_equal(rc, 0);
     for (size_t i = 0; i < 9; i++) {
         assert_int_equal(status[i], 0);
         assert_int_equal(runs_of(dir, i), 1);
@@ -221,8 +256,11 @@ static void test_figures_jobs_failure(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_every_job_once),       cmocka_unit_test(test_failure_is_one_message),
-        cmocka_unit_test(test_one_worker_in_order),  cmocka_unit_test(test_figures_jobs_same_bytes),
+        cmocka_unit_test(test_every_job_once),
+        cmocka_unit_test(test_free_worker_takes_the_rest),
+        cmocka_unit_test(test_failure_is_one_message),
+        cmocka_unit_test(test_one_worker_in_order),
+        cmocka_unit_test(test_figures_jobs_same_bytes),
         cmocka_unit_test(test_figures_jobs_failure),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
