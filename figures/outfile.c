@@ -5,6 +5,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <pthread.h>
 #include <limits.h>
 #include <signal.h>
 #include <stdatomic.h>
@@ -431,10 +432,58 @@ static int ndeferred;
 static bool deferring;
 static long defer_tag;
 
+/* The deferred files are made durable as they come by a thread of their own, so
+ * that the wait for the disk overlaps the next figure instead of adding to the
+ * end: the first `synced` of them are, and sync_err is the errno of the first
+ * that failed (none after it is tried).  Under sync_lock: ndeferred, synced,
+ * sync_err, closing. */
+static pthread_mutex_t sync_lock = PTHREAD_MUTEX_INITIALIZER;
+static pthread_cond_t sync_more = PTHREAD_COND_INITIALIZER;
+static pthread_t syncer;
+static bool syncer_running, closing;
+static int synced, sync_err;
+
+static void *sync_deferred(void *arg)
+{
+    (void)arg;
+    pthread_mutex_lock(&sync_lock);
+    for (;;) {
+        if (!sync_err && synced < ndeferred) {
+            int fd = deferred[synced].fd;
+            pthread_mutex_unlock(&sync_lock);
+            int r = fsync(fd), e = errno;
+            pthread_mutex_lock(&sync_lock);
+            if (r == 0)
+                synced++;
+            else
+                sync_err = e ? e : EIO;
+        } else if (closing) {
+            break;
+        } else {
+            pthread_cond_wait(&sync_more, &sync_lock);
+        }
+    }
+    pthread_mutex_unlock(&sync_lock);
+    return NULL;
+}
+
+/* The thread started with every signal blocked: they stay the main thread's, whose
+ * handlers remove the temporary files.  Without it the files are synced at the end. */
+static void start_syncer(void)
+{
+    sigset_t all, old;
+    sigfillset(&all);
+    pthread_sigmask(SIG_SETMASK, &all, &old);
+    syncer_running = pthread_create(&syncer, NULL, sync_deferred, NULL) == 0;
+    pthread_sigmask(SIG_SETMASK, &old, NULL);
+}
+
 void outfile_defer_begin(void)
 {
     deferring = true;
     defer_tag = 0;
+    synced = sync_err = 0;
+    closing = false;
 }
 
 void outfile_defer_tag(long tag)
@@ -462,7 +511,12 @@ static bool defer(struct outfile *of, bool *bad, int *e)
         close(fd);
         return true;
     }
+    pthread_mutex_lock(&sync_lock);
     deferred[ndeferred++] = (struct deferred){fd, of->tmp, of->path, of->live, defer_tag};
+    pthread_cond_signal(&sync_more);
+    pthread_mutex_unlock(&sync_lock);
+    if (!syncer_running)
+        start_syncer();
     of->tmp = of->path = NULL;
     release(of);
     return true;
@@ -509,11 +563,21 @@ int outfile_defer_end(outfile_lost_fn lost, void *ctx)
 {
     int n = ndeferred, ok = 0, e = 0;
     deferring = false;
-    /* every file durable before any is renamed: their write-back ran meanwhile, so
-     * one wait for the disk serves them all */
-    while (ok < n && fsync(deferred[ok].fd) == 0)
+    if (syncer_running) {
+        pthread_mutex_lock(&sync_lock);
+        closing = true;
+        pthread_cond_signal(&sync_more);
+        pthread_mutex_unlock(&sync_lock);
+        pthread_join(syncer, NULL);
+        syncer_running = false;
+        ok = synced;
+        e = sync_err;
+    }
+    /* every file durable before any is renamed (those the thread did not reach, or
+     * all when it could not be started) */
+    while (!e && ok < n && fsync(deferred[ok].fd) == 0)
         ok++;
-    if (ok < n)
+    if (ok < n && !e)
         e = errno;
     for (int i = 0; i < n; i++) {
         struct deferred *d = &deferred[i];
