@@ -1,10 +1,12 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later
  * Copyright (C) 2026 The rollab developers */
 /* batch.c - see batch.h. */
+#define _GNU_SOURCE /* sched_setaffinity */
 #include "batch.h"
 
 #include <errno.h>
 #include <poll.h>
+#include <sched.h>
 #include <signal.h>
 #include <stdatomic.h>
 #include <stdbool.h>
@@ -283,8 +285,27 @@ struct pool {
     struct signals sig;
 };
 
-/* Fork a worker that takes jobs from q; 0 or the exit status after the message. */
-static int start_worker(struct pool *pl, struct queue *q, batch_job_fn job, void *ctx)
+/* Worker number w of n kept on a core of its own, the w-th the process may use,
+ * when there are as many cores as workers: the threads the font library starts for
+ * each new font size then run on their worker's core, which waits for them, instead
+ * of waiting for a turn on the other one (about 5 % of the figure set's time). */
+static void own_core(int w, int n)
+{
+    cpu_set_t allowed, one;
+    if (sched_getaffinity(0, sizeof allowed, &allowed) != 0 || CPU_COUNT(&allowed) < n)
+        return;
+    CPU_ZERO(&one);
+    for (int c = 0, seen = 0; c < CPU_SETSIZE; c++)
+        if (CPU_ISSET(c, &allowed) && seen++ == w) {
+            CPU_SET(c, &one);
+            sched_setaffinity(0, sizeof one, &one);
+            return;
+        }
+}
+
+/* Fork worker w of n, which takes jobs from q; 0 or the exit status after the
+ * message. */
+static int start_worker(struct pool *pl, int n, struct queue *q, batch_job_fn job, void *ctx)
 {
     int p[2];
     if (pipe(p) != 0)
@@ -299,6 +320,7 @@ static int start_worker(struct pool *pl, struct queue *q, batch_job_fn job, void
         close(p[0]);
         for (int k = 0; k < pl->nw; k++)
             close(pl->fds[k]);
+        own_core(pl->nw, n);
         signals_child(&pl->sig);
         worker(p[1], q, job, ctx);
     }
@@ -321,7 +343,7 @@ static int start_all(struct pool *pl, int workers, struct queue *q, batch_job_fn
     fflush(stdout);
     fflush(stderr);
     for (int w = 0; w < workers && !rc; w++)
-        rc = start_worker(pl, q, job, ctx);
+        rc = start_worker(pl, workers, q, job, ctx);
     signals_unblock(&pl->sig);
     return rc;
 }

@@ -5,7 +5,8 @@
  *
  * The jobs are handed out largest first (by the weights given, e.g. pixels), each
  * to the next worker that is free, so the work evens out whatever a job turns out
- * to cost.  Each worker is a fork() of the caller: it sees the
+ * to cost.  With as many cores as workers, each worker keeps to a core of its own.
+ * Each worker is a fork() of the caller: it sees the
  * caller's memory as it was (the scenes built before), and its output files are
  * written atomically as everywhere (figures/outfile.h), all put in place together
  * once the worker has done its share: one wait for the disk per worker, not two per

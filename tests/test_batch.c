@@ -4,6 +4,8 @@
  * every job runs once, a failure is one message and the status of the first
  * failing job, a line every worker says is said once, and the figures drawn by
  * two workers are pixel for pixel those drawn by one, listed in the same order. */
+#define _GNU_SOURCE /* sched_getaffinity */
+#include <sched.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stdbool.h>
@@ -137,6 +139,57 @@ static void test_free_worker_takes_the_rest(void **state)
     free(dir);
 }
 
+/* A job that writes down its worker and the cores that worker may use. */
+static int where_job(size_t i, void *p)
+{
+    struct ctx *c = p;
+    char path[600];
+    snprintf(path, sizeof path, "%s/where-%zu", c->dir, i);
+    FILE *f = fopen(path, "w");
+    cpu_set_t set;
+    if (!f || sched_getaffinity(0, sizeof set, &set) != 0)
+        return 4;
+    int first = -1;
+    for (int k = 0; k < CPU_SETSIZE && first < 0; k++)
+        if (CPU_ISSET(k, &set))
+            first = k;
+    fprintf(f, "%ld %d %d\n", (long)getpid(), CPU_COUNT(&set), first);
+    fclose(f);
+    return 0;
+}
+
+/* With as many cores as workers each worker keeps to a core of its own; with more
+ * workers than cores none is held to one. */
+static void test_workers_own_cores(void **state)
+{
+    (void)state;
+    cpu_set_t mine;
+    assert_int_equal(sched_getaffinity(0, sizeof mine, &mine), 0);
+    int ncpu = CPU_COUNT(&mine);
+    for (int workers = 2; workers <= 3; workers++) {
+        char *dir = make_temp_dir();
+        struct ctx c = {.dir = dir, .fail_at = -1};
+        int status[12];
+        assert_int_equal(batch_run(12, NULL, workers, where_job, NULL, &c, status), 0);
+        long pid[12];
+        int count[12], cpu[12];
+        for (size_t i = 0; i < 12; i++) {
+            char path[600];
+            snprintf(path, sizeof path, "%s/where-%zu", dir, i);
+            char *s = read_file(path, NULL);
+            assert_non_null(s);
+            assert_int_equal(sscanf(s, "%ld %d %d", &pid[i], &count[i], &cpu[i]), 3);
+            free(s);
+            assert_true(pid[i] != (long)getpid()); /* in a worker */
+            assert_int_equal(count[i], workers <= ncpu ? 1 : ncpu);
+            for (size_t k = 0; k < i && workers <= ncpu; k++)
+                assert_true((pid[k] == pid[i]) == (cpu[k] == cpu[i]));
+        }
+        rm_rf(dir);
+        free(dir);
+    }
+}
+
 static void test_failure_is_one_message(void **state)
 {
     (void)state;
@@ -258,6 +311,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_every_job_once),
         cmocka_unit_test(test_free_worker_takes_the_rest),
+        cmocka_unit_test(test_workers_own_cores),
         cmocka_unit_test(test_failure_is_one_message),
         cmocka_unit_test(test_one_worker_in_order),
         cmocka_unit_test(test_figures_jobs_same_bytes),
