@@ -8,7 +8,7 @@
  * 170 ms for the 13 figures at 300 dpi).  Line art repeats in few places: the
  * pixel to the left, the one above, those above-left and above-right, and two
  * rows up.  Here each position is compared with those (sixteen bytes at a time)
- * and the longest repeat is taken, or else the byte is a literal: 34 ms for the
+ * and the longest repeat is taken, or else the byte is a literal: 24 ms for the
  * same figures, files 9 % larger.  Each block of 64 Ki tokens gets Huffman codes
  * of its own (a dynamic block), or the fixed codes when they are shorter, so noise
  * grows by an eighth at most.
