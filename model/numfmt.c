@@ -61,30 +61,57 @@ static u128 pow5(int k)
     return pow5_table[k];
 }
 
-/* The digits of q (q > 0), most significant first; returns how many.  Two at a
- * time, from a table of the pairs 00-99, written from the end. */
+static const char pairs[201] = "00010203040506070809101112131415161718192021222324"
+                               "25262728293031323334353637383940414243444546474849"
+                               "50515253545556575859606162636465666768697071727374"
+                               "75767778798081828384858687888990919293949596979899";
+
+/* The digits of x < 10^8, x > 0, most significant first; returns how many.  Two at
+ * a time, from the table of the pairs 00-99, written from the end. */
+static int digits_small(uint32_t x, char *out)
+{
+    char tmp[8];
+    int n = 8;
+    while (x >= 100) {
+        uint32_t r = x % 100;
+        x /= 100;
+        memcpy(tmp + (n -= 2), pairs + 2 * r, 2);
+    }
+    if (x >= 10)
+        memcpy(tmp + (n -= 2), pairs + 2 * x, 2);
+    else
+        tmp[--n] = (char)('0' + x);
+    memcpy(out, tmp + n, (size_t)(8 - n));
+    return 8 - n;
+}
+
+/* x < 10^8 as exactly eight digits: two halves of four, each two pairs, all 32-bit
+ * and independent of each other. */
+static void digits_8(uint32_t x, char *out)
+{
+    uint32_t h = x / 10000, l = x % 10000;
+    memcpy(out, pairs + 2 * (h / 100), 2);
+    memcpy(out + 2, pairs + 2 * (h % 100), 2);
+    memcpy(out + 4, pairs + 2 * (l / 100), 2);
+    memcpy(out + 6, pairs + 2 * (l % 100), 2);
+}
+
+/* The digits of q (q > 0), most significant first; returns how many: q cut into
+ * pieces of eight digits, so that the long divisions are two at most. */
 static int digits_of(uint64_t q, char *out)
 {
-    static const char pairs[201] = "00010203040506070809101112131415161718192021222324"
-                                   "25262728293031323334353637383940414243444546474849"
-                                   "50515253545556575859606162636465666768697071727374"
-                                   "75767778798081828384858687888990919293949596979899";
-    char tmp[24];
-    int n = 24;
-    while (q >= 100) {
-        unsigned r = (unsigned)(q % 100);
-        q /= 100;
-        tmp[--n] = pairs[2 * r + 1];
-        tmp[--n] = pairs[2 * r];
+    if (q < 100000000u)
+        return digits_small((uint32_t)q, out);
+    if (q < 10000000000000000u) {
+        int n = digits_small((uint32_t)(q / 100000000u), out);
+        digits_8((uint32_t)(q % 100000000u), out + n);
+        return n + 8;
     }
-    if (q >= 10) {
-        tmp[--n] = pairs[2 * q + 1];
-        tmp[--n] = pairs[2 * q];
-    } else {
-        tmp[--n] = (char)('0' + q);
-    }
-    memcpy(out, tmp + n, (size_t)(24 - n));
-    return 24 - n;
+    uint64_t r = q % 10000000000000000u;
+    int n = digits_small((uint32_t)(q / 10000000000000000u), out);
+    digits_8((uint32_t)(r / 100000000u), out + n);
+    digits_8((uint32_t)(r % 100000000u), out + n + 8);
+    return n + 16;
 }
 
 /* Lay out the significant digits d[0..n) of the value 0.d x 10^point like %g:
