@@ -124,9 +124,16 @@ struct point2 vehicle_hardpoint_of(const struct axle_params *a, const struct veh
     return *(const struct point2 *)(const void *)((const char *)a + h->param);
 }
 
+/* A default hardpoint for this track and tyre, rounded to a picometre: 0.73 - 0.05
+ * is 0.6799999999999999 in binary, and a teacher's `vehicle --dump` shows 0.68. */
+static double to_pm(double v)
+{
+    return round(v * 1e12) / 1e12;
+}
+
 static struct point2 place(struct point2 rel, double half_track, double scale)
 {
-    return (struct point2){half_track + scale * rel.y, scale * rel.z};
+    return (struct point2){to_pm(half_track + scale * rel.y), to_pm(scale * rel.z)};
 }
 
 void vehicle_axle_as(const struct axle_params *own, enum susp_layout layout,

@@ -198,6 +198,10 @@ static void test_dump_round_trip(void **state)
     assert_non_null(strstr(r1.out, "# total mass (kg)\nm = 1250\n"));
     assert_non_null(strstr(r1.out, "# roll stiffness (N m/rad)\n"));
     assert_non_null(strstr(r1.out, "static_camber_deg = -0.5\n"));
+    /* the built-in hardpoints as a teacher would type them, no binary tails */
+    assert_non_null(strstr(r1.out, "lower_outer = 0.68, 0.14\n"));
+    assert_null(strstr(r1.out, "99999"));
+    assert_null(strstr(r1.out, "000001"));
     run_free(&r1);
     run_free(&r2);
     rm_rf(dir);
