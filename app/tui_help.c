@@ -32,6 +32,22 @@ int tui_help_max_top(const struct app *a)
     return m > 0 ? m : 0;
 }
 
+/* Whether a lesson key does something in the step the help was opened from: the
+ * ruler's key only where there is a ruler, the run's keys only in a live run (a
+ * step without them may give those letters to one of its values).  From the menu
+ * every key is listed. */
+static bool in_this_step(const struct app *a, enum action act)
+{
+    if (a->help.from != VIEW_LESSON || !a->set || a->les.idx < 0)
+        return true;
+    const struct lesson_step *st = &a->set->lessons[a->les.idx].steps[a->les.step];
+    if (act == ACT_MEASURE)
+        return st->measure;
+    if (act >= ACT_RUN_RESTART && act <= ACT_RUN_SLOW)
+        return st->has_live;
+    return true;
+}
+
 /* One section of the help, generated from the key table, in a column: the
  * actions lo .. hi-1 of a view. */
 static void help_section(const struct app *a, int *y, int x, int w, const char *title, enum view v,
@@ -40,6 +56,8 @@ static void help_section(const struct app *a, int *y, int x, int w, const char *
     hput(a, (*y)++, x, w, title, tui_ui_attr(a, UI_TITLE), 0);
     for (int act = lo; act < hi && *y < HELP_ROWS - 1; act++) {
         char keys[96];
+        if (v == VIEW_LESSON && !in_this_step(a, (enum action)act))
+            continue;
         if (!tui_help_keys((enum action)act, v, " ", keys, sizeof keys))
             continue;
         hput(a, *y, x + 2, 14, keys, A_BOLD, 0);
