@@ -175,8 +175,9 @@ enum rb_status render_encode_image(const unsigned char *rgba, int width, int hei
  * (app/render_loader.c) and calls through it; the tests link the same functions
  * directly.  RENDER_BACKEND_ABI changes whenever this struct does, so a module
  * from another build is refused instead of called wrongly. */
-/* 6: text without a halo; 5: documents; 3: pixels; 2: the options of the teacher's kit */
-#define RENDER_BACKEND_ABI 6
+/* 7: the check bar of a document's figure; 6: text without a halo; 5: documents; 3: pixels; 2: the
+ * options of the teacher's kit */
+#define RENDER_BACKEND_ABI 7
 
 struct render_doc; /* figures/render_doc.h */
 

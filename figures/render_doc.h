@@ -44,11 +44,13 @@ struct doc_block {
     double width_mm;           /* DOC_FIGURE: wanted width on paper (0: the scene's own) */
     const char *const *rows;   /* DOC_TABLE: plain UTF-8 lines, no markup */
     size_t nrows;
-    double height_mm; /* DOC_ANSWER */
-    int true_scale;   /* DOC_FIGURE: at full size (1:1, to be measured with a
-                         ruler) whenever it fits inside 15 mm margins */
-    int keep_next;    /* on the same page as the next block (a question and its
-                         answer space, a figure and its tables), when they fit */
+    double height_mm;              /* DOC_ANSWER */
+    int true_scale;                /* DOC_FIGURE: at full size (1:1, to be measured with a
+                                      ruler) whenever it fits inside 15 mm margins */
+    const struct scene *check_bar; /* DOC_FIGURE at full size: drawn 1:1 under it, centred
+                                      (a 100 mm bar that proves the print's scale) */
+    int keep_next;                 /* on the same page as the next block (a question and its
+                                      answer space, a figure and its tables), when they fit */
 };
 
 struct render_doc {

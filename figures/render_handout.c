@@ -302,7 +302,9 @@ static void block_figure(struct flow *f, const struct doc_block *b)
         set_markup(cap, b->text);
         caph = layout_height(cap) + 1.5;
     }
-    need(f, h + caph + 2.0);
+    const struct scene *bar = s == 1.0 ? b->check_bar : NULL;
+    double barh = bar ? bar->height_mm + 2.5 : 0;
+    need(f, h + barh + caph + 2.0);
     double x = f->x0 + (f->w - w) / 2;
     cairo_save(f->cr);
     cairo_rectangle(f->cr, x, f->y + 1.0, w, h);
@@ -312,6 +314,17 @@ static void block_figure(struct flow *f, const struct doc_block *b)
         render_draw_scene(f->cr, sc, s, f->family, f->opts);
     cairo_restore(f->cr);
     f->y += h + 2.0;
+    if (bar) { /* 1:1 as the figure, centred under it; its ground painted in its box only */
+        double bx = f->x0 + (f->w - bar->width_mm) / 2;
+        cairo_save(f->cr);
+        cairo_rectangle(f->cr, bx, f->y, bar->width_mm, bar->height_mm);
+        cairo_clip(f->cr);
+        cairo_translate(f->cr, bx, f->y);
+        if (!f->dry)
+            render_draw_scene(f->cr, bar, 1.0, f->family, f->opts);
+        cairo_restore(f->cr);
+        f->y += barh;
+    }
     f->empty = false;
     if (cap) {
         show_lines(f, cap, f->x0);

@@ -79,8 +79,7 @@ static void header(struct scene *sc, const struct exercise_set *set, int page)
                v2(SHEET_WIDTH_MM - MARGIN_X, HEAD_Y - 2.5));
 }
 
-/* A 100 mm bar with a tick every 10 mm: the reader's proof of a print at 100 %. */
-static void check_bar(struct scene *sc, double x0, double y)
+void sheet_check_bar(struct scene *sc, double x0, double y)
 {
     scene_line(sc, SCENE_THICK, ROLE_DIMENSION, v2(x0, y), v2(x0 + SHEET_BAR_MM, y));
     for (int k = 0; k <= 10; k++) {
@@ -136,7 +135,7 @@ static enum rb_status page_drawing(struct scene *pg, const struct exercise_set *
     text_at(pg, MARGIN_X, HEAD_Y - 4, buf, SCENE_ANCHOR_SE, TEXT_PT);
     lay->bar_x0 = (SHEET_WIDTH_MM - SHEET_BAR_MM) / 2;
     lay->bar_y = BAR_Y;
-    check_bar(pg, lay->bar_x0, lay->bar_y);
+    sheet_check_bar(pg, lay->bar_x0, lay->bar_y);
     return scene_ok(pg) ? RB_OK : RB_ENOMEM;
 }
 

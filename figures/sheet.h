@@ -33,6 +33,13 @@ struct sheet_layout {
     double bar_x0, bar_y; /* the check bar runs from (bar_x0, bar_y) to bar_x0 + 100 mm */
 };
 
+/* A 100 mm bar from (x0, y) to the right with a tick every 10 mm, its numbers below
+ * and a line above that says what it is for: the reader's proof of a print at
+ * 100 %.  It takes SHEET_BAR_BELOW mm below y and SHEET_BAR_ABOVE above. */
+#define SHEET_BAR_BELOW 8.0
+#define SHEET_BAR_ABOVE 8.0
+void sheet_check_bar(struct scene *sc, double x0, double y);
+
 /* The two pages of the sheet of set at roll phi (rad): pages[] are scene_init'ed
  * here and the caller scene_free()s both, whatever the status.  layout may be NULL.
  * RB_ERANGE when the drawing does not fit the page at any scale the drawing offers;

@@ -12,6 +12,7 @@
 #include "exercise.h"
 #include "live.h"
 #include "measure.h"
+#include "sheet.h"
 #include "vehicle.h"
 
 #define FIG_MAX_W 140.0 /* mm on paper: a figure leaves some margin beside it */
@@ -241,6 +242,18 @@ static void values_text(const struct lesson_step *st, char *buf, size_t size)
     }
 }
 
+/* The check bar drawn under the figures to measure (the exercise sheets' own): a
+ * 100 mm bar on a strip 150 mm wide, built once per handout.  NULL when out of
+ * memory: the figure goes without. */
+static const struct scene *check_bar(struct handout *h)
+{
+    if (!h->check_bar && (h->check_bar = calloc(1, sizeof *h->check_bar))) {
+        scene_init(h->check_bar, 150.0, SHEET_BAR_BELOW + SHEET_BAR_ABOVE);
+        sheet_check_bar(h->check_bar, (150.0 - SHEET_BAR_MM) / 2, SHEET_BAR_BELOW);
+    }
+    return h->check_bar;
+}
+
 static void add_scene_figure(struct handout *h, struct scene *sc, const char *caption, int lesson,
                              int step)
 {
@@ -366,8 +379,10 @@ static enum rb_status add_scene(struct handout *h, const struct lesson_step *st,
         cap = NULL;
     add_scene_figure(h, sc, markup(h, cap), lesson, step);
     free(cap);
-    if (st->measure && h->nblocks && h->blocks[h->nblocks - 1].kind == DOC_FIGURE)
+    if (st->measure && h->nblocks && h->blocks[h->nblocks - 1].kind == DOC_FIGURE) {
         h->blocks[h->nblocks - 1].true_scale = 1;
+        h->blocks[h->nblocks - 1].check_bar = check_bar(h);
+    }
     for (size_t i = 0; i < st->nreadouts; i++) {
         struct readout_text t;
         readout_format_car(&st->readouts[i], st->scene, st->values, true, h->car, &t);
@@ -593,6 +608,10 @@ enum rb_status handout_build(const struct lesson_set *set, int which, double pag
 
 void handout_free(struct handout *h)
 {
+    if (h->check_bar) {
+        scene_free(h->check_bar);
+        free(h->check_bar);
+    }
     for (size_t i = 0; i < h->nstrings; i++)
         free(h->strings[i]);
     for (size_t i = 0; i < h->nscenes; i++) {

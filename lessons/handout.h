@@ -45,6 +45,7 @@ struct handout {
     int failed;                /* out of memory somewhere: RB_ENOMEM */
     int headed;                /* the lesson whose heading was added last */
     const struct vehicle *car; /* the lessons' car (lesson_set.vehicle); NULL: built-in */
+    struct scene *check_bar;   /* under every figure drawn at full size; NULL until one */
 };
 
 /* Build the handout of set->lessons[which] (which < 0: every lesson) on a page of

@@ -28,6 +28,7 @@
 #include "lesson.h"
 #include "render_cairo.h"
 #include "render_doc.h"
+#include "sheet.h"
 #include "scene.h"
 
 #define PT_PER_MM (72.0 / 25.4)
@@ -549,8 +550,8 @@ static void test_completion(void **state)
     free(out);
 }
 
-/* The centres of the words "AAA" and "BBB" in a PDF, pt from the left. */
-static void two_words(const char *pdf, double *a, double *b)
+/* The centres of the words wa and wb in a PDF, pt from the left (the first of each). */
+static void words_at(const char *pdf, const char *wa, const char *wb, double *a, double *b)
 {
     char *out = shell("pdftotext -bbox '%s' -", pdf);
     *a = *b = -1;
@@ -560,13 +561,18 @@ static void two_words(const char *pdf, double *a, double *b)
         if (sscanf(p, "<word xMin=\"%lf\" yMin=\"%lf\" xMax=\"%lf\" yMax=\"%lf\">%15[^<]", &x0, &y0,
                    &x1, &y1, word) != 5)
             continue;
-        if (strcmp(word, "AAA") == 0)
+        if (strcmp(word, wa) == 0 && *a < 0)
             *a = (x0 + x1) / 2;
-        if (strcmp(word, "BBB") == 0)
+        if (strcmp(word, wb) == 0 && *b < 0)
             *b = (x0 + x1) / 2;
     }
     free(out);
     assert_true(*a > 0 && *b > 0);
+}
+
+static void two_words(const char *pdf, double *a, double *b)
+{
+    words_at(pdf, "AAA", "BBB", a, b);
 }
 
 /* A figure to measure is drawn 1:1 (two labels 100 mm apart on the scene are
@@ -586,10 +592,25 @@ static void test_figure_scale(void **state)
     assert_int_equal(render_document_to_file(&doc, pdf, NULL), RB_OK);
     two_words(pdf, &a, &c);
     assert_near((c - a), 100 * PT_PER_MM, 0.2);
-    b.true_scale = 0; /* 160 mm asked to be 80 mm wide: half size */
+    /* with the check bar under it: its ticks "0" and "50" are 50 mm apart on paper */
+    struct scene bar;
+    scene_init(&bar, 150, SHEET_BAR_BELOW + SHEET_BAR_ABOVE);
+    sheet_check_bar(&bar, 25, SHEET_BAR_BELOW);
+    b.check_bar = &bar;
+    assert_int_equal(render_document_to_file(&doc, pdf, NULL), RB_OK);
+    words_at(pdf, "0", "50", &a, &c);
+    assert_near((c - a), 50 * PT_PER_MM, 0.2);
+    char *text = shell("pdftotext '%s' -", pdf);
+    assert_non_null(strstr(text, "Check bar: 100 mm long when printed at 100 %"));
+    free(text);
+    b.true_scale = 0; /* 160 mm asked to be 80 mm wide: half size, and no bar */
     assert_int_equal(render_document_to_file(&doc, pdf, NULL), RB_OK);
     two_words(pdf, &a, &c);
     assert_near((c - a), 50 * PT_PER_MM, 0.2);
+    text = shell("pdftotext '%s' -", pdf);
+    assert_null(strstr(text, "Check bar"));
+    free(text);
+    scene_free(&bar);
     scene_free(&sc);
 }
 
@@ -609,6 +630,7 @@ static void test_measure_steps_full_size(void **state)
     for (size_t k = 0; k < h.nfigures; k++) {
         const struct lesson_step *st = &set.lessons[i].steps[h.figures[k].step - 1];
         assert_int_equal(h.blocks[h.figures[k].block].true_scale, st->measure ? 1 : 0);
+        assert_true((h.blocks[h.figures[k].block].check_bar != NULL) == st->measure);
         measured += st->measure;
     }
     assert_true(measured >= 3);
