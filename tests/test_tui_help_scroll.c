@@ -56,14 +56,19 @@ static void test_ruler_help_scrolls(void **state)
     tui_expect(t, "With the ruler", WAIT);
     tui_expect(t, "PgDn PgUp  more", WAIT);
     assert_false(pty_has(t, "snap")); /* below the screen's end */
-    /* a page at a time (PgDn), each page waited for, until the snapping keys show */
+    /* a line at a time (Down), each step waited for, until the snapping keys show:
+     * they stay in view for a screenful of steps, so a screen read while curses is
+     * still redrawing (row 2 first) cannot make the test miss them; at the end of
+     * the help the rows stop changing */
     bool seen = false;
-    for (int page = 0; page < 8 && !seen; page++) {
+    for (int line = 0; line < 80 && !seen; line++) {
         char was[512];
         pty_row(t, 2, was, sizeof was);
-        assert_int_equal(pty_send(t, "\033[6~"), 0);
-        pty_wait_row_change(t, 2, was, WAIT);
-        seen = pty_has(t, "snap");
+        assert_int_equal(pty_send(t, "j"), 0);
+        bool moved = pty_wait_row_change(t, 2, was, 2000);
+        seen = pty_has(t, "snap") || pty_wait_text(t, "snap", moved ? 50 : 2000);
+        if (!moved)
+            break;
     }
     if (!seen)
         tui_dump(t);
