@@ -283,16 +283,20 @@ struct pool {
     int fds[MAX_WORKERS];
     int nw;
     struct signals sig;
+    struct queue *q;
+    int *from; /* the worker each job's result came from (-1: none yet) */
 };
 
 /* Worker number w of n kept on a core of its own, the w-th the process may use,
- * when there are as many cores as workers: the threads the font library starts for
- * each new font size then run on their worker's core, which waits for them, instead
- * of waiting for a turn on the other one (about 5 % of the figure set's time). */
+ * when there are exactly as many cores as workers (the default): the threads the
+ * font library starts for each new font size then run on their worker's core, which
+ * waits for them, instead of waiting for a turn on the other one (about 5 % of the
+ * figure set's time).  With cores to spare nothing is pinned, so that two runs at
+ * once do not crowd onto the same few. */
 static void own_core(int w, int n)
 {
     cpu_set_t allowed, one;
-    if (sched_getaffinity(0, sizeof allowed, &allowed) != 0 || CPU_COUNT(&allowed) < n)
+    if (sched_getaffinity(0, sizeof allowed, &allowed) != 0 || CPU_COUNT(&allowed) != n)
         return;
     CPU_ZERO(&one);
     for (int c = 0, seen = 0; c < CPU_SETSIZE; c++)
@@ -348,12 +352,6 @@ static int start_all(struct pool *pl, int workers, struct queue *q, batch_job_fn
     return rc;
 }
 
-static void stop_all(const struct pool *pl)
-{
-    for (int w = 0; w < pl->nw; w++)
-        kill(live[w], SIGTERM);
-}
-
 /* The frames of the workers that poll() found ready; *stopped and *first_fail as
  * collect() keeps them.  Returns how many pipes ended. */
 static int read_ready(struct pool *pl, const struct pollfd *pf, size_t n, batch_done_fn done,
@@ -373,6 +371,7 @@ static int read_ready(struct pool *pl, const struct pollfd *pf, size_t n, batch_
             continue;
         }
         status[f.job] = f.status;
+        pl->from[f.job] = w;
         if (*stopped)
             continue; /* after the first failure: nothing more is said */
         if (f.len)
@@ -382,7 +381,8 @@ static int read_ready(struct pool *pl, const struct pollfd *pf, size_t n, batch_
         if (f.status) {
             *first_fail = f.status;
             *stopped = true;
-            stop_all(pl);
+            /* no job is taken after it; those under way end and are put in place */
+            atomic_store(&pl->q->stop, true);
         }
     }
     return ended;
@@ -397,7 +397,7 @@ static int collect(struct pool *pl, size_t n, batch_done_fn done, void *ctx, int
     struct said said = {0};
     *stopped = rc != 0;
     if (*stopped)
-        stop_all(pl);
+        atomic_store(&pl->q->stop, true);
     while (open_fds > 0) {
         struct pollfd pf[MAX_WORKERS];
         for (int w = 0; w < pl->nw; w++)
@@ -412,14 +412,19 @@ static int collect(struct pool *pl, size_t n, batch_done_fn done, void *ctx, int
     return first_fail;
 }
 
-/* Wait for every worker; a worker that died unasked is a failure of its own. */
-static int reap(const struct pool *pl, bool stopped, int first_fail)
+/* Wait for every worker; a worker that died unasked is a failure of its own, and
+ * the jobs it had reported done did not reach their files (they were to be put in
+ * place at its end): they count as not run. */
+static int reap(const struct pool *pl, size_t n, int *status, bool stopped, int first_fail)
 {
     for (int w = 0; w < pl->nw; w++) {
         int ws = 0;
         while (waitpid(live[w], &ws, 0) < 0 && errno == EINTR)
             ;
         bool clean = WIFEXITED(ws) && WEXITSTATUS(ws) == 0;
+        for (size_t j = 0; j < n && !clean; j++)
+            if (pl->from[j] == w && status[j] == 0)
+                status[j] = -1;
         if (!clean && !stopped && !first_fail) {
             first_fail = cli_io_error("figures: a worker process ended (%s %d) before its "
                                       "figures were done",
@@ -451,17 +456,23 @@ int batch_run(size_t n, const double *weight, int workers, batch_job_fn job, bat
     for (size_t i = 0; i < n; i++)
         status[i] = -1;
 
-    struct pool pl = {.nw = 0};
+    int *from = malloc(n * sizeof *from);
+    if (!from) {
+        munmap(q, qsize);
+        return run_in_order(n, job, done, ctx, status);
+    }
+    for (size_t i = 0; i < n; i++)
+        from[i] = -1;
+    struct pool pl = {.nw = 0, .q = q, .from = from};
     bool stopped;
     int rc = start_all(&pl, workers, q, job, ctx);
-    if (rc)
-        atomic_store(&q->stop, true);
     rc = collect(&pl, n, done, ctx, status, rc, &stopped);
-    rc = reap(&pl, stopped, rc);
+    rc = reap(&pl, n, status, stopped, rc);
     signals_restore(&pl.sig);
     for (size_t i = 0; i < n && !rc; i++)
         if (status[i] != 0) /* a job that never reported */
             rc = cli_io_error("figures: a figure was not drawn");
+    free(from);
     munmap(q, qsize);
     return rc;
 }

@@ -12,7 +12,9 @@
  * once the worker has done its share: one wait for the disk per worker, not two per
  * file.  A file that cannot be put in place then fails its job.  What a job says on stderr
  * is passed to the caller, which prints the message of the first job that failed
- * only and stops the other workers, so a failure is one line as with one process.
+ * only, so a failure is one line as with one process; no job is taken after it, and
+ * the jobs under way end and have their files put in place (status 0 is a file that
+ * is there).  A worker that dies has its jobs counted as not run.
  * A signal that ends the caller (SIGTERM, SIGHUP, SIGINT) is passed on to the
  * workers first, which remove their temporary files.
  *

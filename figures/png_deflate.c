@@ -555,8 +555,10 @@ size_t png_deflate_rows_bound(size_t row, size_t nrows)
 size_t png_deflate_rows(size_t row, size_t nrows, size_t bpp, png_row_fn fill, void *ctx,
                         unsigned char *out, size_t cap)
 {
+    if (row == 0 || nrows > SIZE_MAX / row)
+        return 0;
     size_t k = strip_rows(row), hist = HISTORY_ROWS * row, need = hist + k * row;
-    if (row == 0 || nrows > SIZE_MAX / row || need / row != HISTORY_ROWS + k)
+    if (need / row != HISTORY_ROWS + k)
         return 0;
     if (need > strip_cap) {
         unsigned char *nb = malloc(need);

@@ -250,11 +250,20 @@ struct axle_setup {
     struct axle_first_order fo;
 };
 
+/* The same parameters: the layout and every number after it (doubles only, so no
+ * padding bytes are compared). */
+static bool same_params(const struct axle_params *x, const struct axle_params *y)
+{
+    const size_t from = offsetof(struct axle_params, t);
+    return x->layout == y->layout &&
+           memcmp((const char *)x + from, (const char *)y + from, sizeof *x - from) == 0;
+}
+
 static enum rb_status setup_for(const struct axle_params *a, const struct linkage **k,
                                 const struct axle_first_order **fo)
 {
     static _Thread_local struct axle_setup kept;
-    if (!kept.valid || memcmp(&kept.a, a, sizeof *a) != 0) {
+    if (!kept.valid || !same_params(&kept.a, a)) {
         struct linkage_state st0;
         enum rb_status rs;
         kept.valid = false;

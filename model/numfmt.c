@@ -53,11 +53,15 @@ static u128 pow5_128(int k)
 
 static u128 pow5_table[32];
 
+/* Filled when the program starts, before any thread: read only after. */
+__attribute__((constructor)) static void pow5_fill(void)
+{
+    for (int i = 0; i < 32; i++)
+        pow5_table[i] = pow5_128(i);
+}
+
 static u128 pow5(int k)
 {
-    if (!pow5_table[0]) /* filled on first use; the same values every time */
-        for (int i = 31; i >= 0; i--)
-            pow5_table[i] = pow5_128(i);
     return pow5_table[k];
 }
 

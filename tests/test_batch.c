@@ -6,7 +6,9 @@
  * two workers are pixel for pixel those drawn by one, listed in the same order. */
 #define _GNU_SOURCE /* sched_getaffinity */
 #include <sched.h>
+#include <dirent.h>
 #include <setjmp.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdbool.h>
 #include <stddef.h>
@@ -27,6 +29,7 @@ struct ctx {
     const char *dir;
     int fail_at; /* job that fails with status 3, or -1 */
     int wait_at; /* job that waits until every other job has run, or -1 (0 means -1) */
+    int kill_at; /* job whose worker dies (SIGKILL) once it has said which it is (0: none) */
     size_t n;
     bool warn; /* every job says the same warning */
     int done_calls;
@@ -42,6 +45,21 @@ static int job(size_t i, void *p)
         return 4;
     fputs("ran\n", f);
     fclose(f);
+    if (c->kill_at > 0 && (int)i == c->kill_at - 1) {
+        snprintf(path, sizeof path, "%s/killed-pid", c->dir);
+        FILE *k = fopen(path, "w");
+        if (k) {
+            fprintf(k, "%ld\n", (long)getpid());
+            fclose(k);
+        }
+        raise(SIGKILL);
+    }
+    snprintf(path, sizeof path, "%s/pid-%zu", c->dir, i);
+    FILE *pf = fopen(path, "w");
+    if (pf) {
+        fprintf(pf, "%ld\n", (long)getpid());
+        fclose(pf);
+    }
     /* the long job: it ends once every other one is done, which only a worker that
      * is free takes on (a fixed share of the jobs per worker would wait for ever) */
     for (int tries = 0; c->wait_at > 0 && (int)i == c->wait_at - 1 && tries < 1000; tries++) {
@@ -158,8 +176,8 @@ static int where_job(size_t i, void *p)
     return 0;
 }
 
-/* With as many cores as workers each worker keeps to a core of its own; with more
- * workers than cores none is held to one. */
+/* With exactly as many cores as workers each worker keeps to a core of its own;
+ * with more workers than cores (or fewer) none is held to one. */
 static void test_workers_own_cores(void **state)
 {
     (void)state;
@@ -181,8 +199,8 @@ static void test_workers_own_cores(void **state)
             assert_int_equal(sscanf(s, "%ld %d %d", &pid[i], &count[i], &cpu[i]), 3);
             free(s);
             assert_true(pid[i] != (long)getpid()); /* in a worker */
-            assert_int_equal(count[i], workers <= ncpu ? 1 : ncpu);
-            for (size_t k = 0; k < i && workers <= ncpu; k++)
+            assert_int_equal(count[i], workers == ncpu ? 1 : ncpu);
+            for (size_t k = 0; k < i && workers == ncpu; k++)
                 assert_true((pid[k] == pid[i]) == (cpu[k] == cpu[i]));
         }
         rm_rf(dir);
@@ -208,6 +226,41 @@ static void test_failure_is_one_message(void **state)
     assert_int_equal(count_lines(err), 2);
     for (size_t i = 0; i < 8; i++)
         assert_true(runs_of(dir, i) <= 1);
+    free(err);
+    rm_rf(dir);
+    free(dir);
+}
+
+static long pid_in(const char *dir, const char *name)
+{
+    char path[600];
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    char *s = read_file(path, NULL);
+    long pid = s ? atol(s) : -1;
+    free(s);
+    return pid;
+}
+
+/* A worker that dies: the jobs it had reported done count as not run (their files
+ * were to be put in place at its end), and the run fails. */
+static void test_dead_worker_jobs_not_run(void **state)
+{
+    (void)state;
+    char *dir = make_temp_dir();
+    struct ctx c = {.dir = dir, .fail_at = -1, .kill_at = 5};
+    int status[10], rc;
+    char *err = run_caught(10, NULL, 2, &c, &rc, status);
+    assert_int_equal(rc, 3);
+    assert_non_null(strstr(err, "worker process ended"));
+    long dead = pid_in(dir, "killed-pid");
+    assert_true(dead > 0);
+    assert_int_equal(status[4], -1);
+    for (size_t i = 0; i < 10; i++) {
+        char name[32];
+        snprintf(name, sizeof name, "pid-%zu", i);
+        if (status[i] == 0) /* done: by the worker that lived */
+            assert_true(pid_in(dir, name) != dead);
+    }
     free(err);
     rm_rf(dir);
     free(dir);
@@ -302,6 +355,29 @@ static void test_figures_jobs_failure(void **state)
     assert_int_equal(count_lines(r.err), 1);
     assert_non_null(strstr(r.err, "fig-9.4.png"));
     run_free(&r);
+    /* listed: every file the run says it wrote is there, whole; no temporary file
+     * is left beside them */
+    assert_int_equal(run_rollabv(&r, "figures", "--out", dir, "--dpi", "60", "--jobs", "2", NULL),
+                     0);
+    assert_int_equal(r.status, 3);
+    int listed = 0;
+    for (char *line = r.out; line && *line;) {
+        char *nl = strchr(line, '\n');
+        if (nl)
+            *nl = '\0';
+        struct png_meta_image img;
+        assert_int_equal(png_meta_read(line, &img), RB_OK);
+        png_meta_free(&img);
+        listed++;
+        line = nl ? nl + 1 : NULL;
+    }
+    assert_true(listed < 13);
+    DIR *d = opendir(dir);
+    assert_non_null(d);
+    for (struct dirent *e; (e = readdir(d));)
+        assert_false(e->d_name[0] == '.' && strncmp(e->d_name, ".fig-", 5) == 0);
+    closedir(d);
+    run_free(&r);
     rm_rf(dir);
     free(dir);
 }
@@ -313,6 +389,7 @@ int main(void)
         cmocka_unit_test(test_free_worker_takes_the_rest),
         cmocka_unit_test(test_workers_own_cores),
         cmocka_unit_test(test_failure_is_one_message),
+        cmocka_unit_test(test_dead_worker_jobs_not_run),
         cmocka_unit_test(test_one_worker_in_order),
         cmocka_unit_test(test_figures_jobs_same_bytes),
         cmocka_unit_test(test_figures_jobs_failure),

@@ -156,6 +156,11 @@ static void test_small_and_empty(void **state)
     round_trip(same, 10, 30, 3);
     round_trip(same, 1, 300, 0); /* no distance to the left: only the row above */
     round_trip(same, 0, 1, 1);   /* no row */
+    /* rows of no bytes: refused, not divided by */
+    unsigned char z[64];
+    struct rows r = {same, 0, 0, SIZE_MAX};
+    assert_int_equal(png_deflate_rows(0, 5, 1, fill, &r, z, sizeof z), 0);
+    assert_int_equal(r.asked, 0);
 }
 
 static void test_line_art(void **state)
