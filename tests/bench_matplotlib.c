@@ -4,9 +4,9 @@
  * the same work, side by side in one run: the display list of every batch figure
  * is dumped as text and tests/matplotlib_figures.py draws it with matplotlib
  * (Debian's python3-matplotlib) at the same page size and resolution; then the two
- * whole commands are timed in turn, RUNS times each, and the medians and their
- * ratio printed (target of the project: rollab at least 30x faster).  Nothing
- * fails on a target: a benchmark only reports. */
+ * whole commands are run once each untimed, then timed in turn, RUNS times each,
+ * and the medians and their ratio printed (target of the project: rollab at least 30x faster).
+ * Nothing fails on a target: a benchmark only reports. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -147,6 +147,12 @@ int main(void)
     }
     const char *rollab[] = {ROLLAB_BIN, "figures", "--out", out_r, "--dpi", "300", "--quiet", NULL};
     const char *mpl[] = {PYTHON, ROLLAB_SRCDIR "/tests/matplotlib_figures.py", scenes, out_m, NULL};
+    /* one run of each first, not timed: the first run after a build reads the new
+     * binaries and the fonts from disk (python its modules), which no later run does */
+    if (run_once(rollab) < 0 || run_once(mpl) < 0) {
+        fprintf(stderr, "bench: a run failed\n");
+        return 1;
+    }
     double tr[RUNS], tm[RUNS];
     for (int r = 0; r < RUNS; r++) {
         tr[r] = run_once(rollab);
