@@ -431,5 +431,8 @@ void tui_footer(const struct app *a, const char *keys);
 /* The footer of a view from the action table, for a step that has `have`
  * (enum tui_foot_when). */
 void tui_footer_view(const struct app *a, enum view v, unsigned have);
+/* What a lesson step has, as FOOT_* flags: a question, a hint, the ruler, values to
+ * change, a live run.  The footer shows the keys of these, and the help lists them. */
+unsigned tui_step_features(const struct lesson_step *st);
 
 #endif

@@ -40,11 +40,11 @@ static bool in_this_step(const struct app *a, enum action act)
 {
     if (a->help.from != VIEW_LESSON || !a->set || a->les.idx < 0)
         return true;
-    const struct lesson_step *st = &a->set->lessons[a->les.idx].steps[a->les.step];
+    unsigned has = tui_step_features(tui_lesson_cur_step(a));
     if (act == ACT_MEASURE)
-        return st->measure;
+        return has & FOOT_RULER;
     if (act >= ACT_RUN_RESTART && act <= ACT_RUN_SLOW)
-        return st->has_live;
+        return has & FOOT_LIVE;
     return true;
 }
 

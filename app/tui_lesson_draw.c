@@ -248,10 +248,14 @@ void tui_lesson_draw(const struct app *a)
     draw_controls(a);
     draw_readouts(a);
     draw_status(a);
-    const struct lesson_step *st = tui_lesson_cur_step(a);
+    tui_footer_view(a, a->les.ruler.on ? VIEW_MEASURE : VIEW_LESSON,
+                    tui_step_features(tui_lesson_cur_step(a)));
+}
+
+unsigned tui_step_features(const struct lesson_step *st)
+{
     bool q = st->question.kind != LESSON_Q_NONE;
-    unsigned have = (q ? FOOT_QUESTION : 0u) | (q && st->question.hint ? FOOT_HINT : 0u) |
-                    (st->measure ? FOOT_RULER : 0u) | (st->nadjust ? FOOT_ADJUST : 0u) |
-                    (st->nadjust > 1 ? FOOT_ADJUST2 : 0u) | (st->has_live ? FOOT_LIVE : 0u);
-    tui_footer_view(a, a->les.ruler.on ? VIEW_MEASURE : VIEW_LESSON, have);
+    return (q ? FOOT_QUESTION : 0u) | (q && st->question.hint ? FOOT_HINT : 0u) |
+           (st->measure ? FOOT_RULER : 0u) | (st->nadjust ? FOOT_ADJUST : 0u) |
+           (st->nadjust > 1 ? FOOT_ADJUST2 : 0u) | (st->has_live ? FOOT_LIVE : 0u);
 }
